@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(sharp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SHARP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHARP_WERROR "Treat warnings as errors" ON)
+
+add_library(sharp_options INTERFACE)
+target_compile_options(sharp_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion $<$<BOOL:${SHARP_WERROR}>:-Werror>)
+if(SHARP_SANITIZE)
+  target_compile_options(sharp_options INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(sharp_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Catch2 2.13 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(benchmark REQUIRED)
+
+include(CTest)
+include(Catch)
+
+add_subdirectory(toolkit)
+add_subdirectory(aircraft)
+add_subdirectory(avionics-float)
+add_subdirectory(avionics-fixed)
+add_subdirectory(avionics-1819)
+add_subdirectory(bench)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,1 @@
+# Populated by the issues that build this part (see docs/architecture.md).

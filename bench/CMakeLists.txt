@@ -1,0 +1,7 @@
+# Benchmarks (Google Benchmark). Figures are reported in closing notes as medians of repetitions:
+#   build/release/bench/<name> --benchmark_repetitions=9 --benchmark_report_aggregates_only=true
+function(sharp_bench name)
+  cmake_parse_arguments(B "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${B_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE sharp_options benchmark::benchmark ${B_LIBS})
+endfunction()

@@ -1,0 +1,14 @@
+# Catch2 tests, one executable per folder, registered with CTest.
+add_library(sharp_catch_main OBJECT catch_main.cpp)
+target_link_libraries(sharp_catch_main PUBLIC Catch2::Catch2)
+
+# sharp_test(NAME sources... LIBS libs...)
+function(sharp_test name)
+  cmake_parse_arguments(T "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${T_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE sharp_catch_main sharp_options ${T_LIBS})
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${name})
+endfunction()
+
+add_subdirectory(word)
+add_subdirectory(isa)

@@ -1,0 +1,1 @@
+sharp_test(test_isa isa_table.cpp LIBS sharp_isa)

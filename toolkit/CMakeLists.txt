@@ -1,0 +1,9 @@
+# Generic machinery. Each module is a library named sharp_<module>; headers are included as
+# "module/header.hpp" relative to this folder.
+add_subdirectory(support)
+add_subdirectory(word)
+add_subdirectory(fixed)
+add_subdirectory(isa)
+add_subdirectory(asm)
+add_subdirectory(emu)
+add_subdirectory(cli)

@@ -1,0 +1,1 @@
+# sharp_asm: see issue tracker; populated by its module.

@@ -1,0 +1,25 @@
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "support/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"SHARP: one avionics routine in float, scaled-integer and 1819A assembly, in one loop"};
+  app.require_subcommand(1);
+  sharp::cli::add_demo_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const sharp::Error& e) {
+    std::cerr << "sharp: error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "sharp: internal error: " << e.what() << '\n';
+    return 3;
+  }
+  return 0;
+}

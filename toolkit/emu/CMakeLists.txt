@@ -1,0 +1,1 @@
+# sharp_emu: see issue tracker; populated by its module.

@@ -1,0 +1,1 @@
+# sharp_fixed: see issue tracker; populated by its module.
