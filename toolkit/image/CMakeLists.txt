@@ -1,0 +1,2 @@
+add_library(sharp_image INTERFACE)
+target_link_libraries(sharp_image INTERFACE sharp_word sharp_support)
