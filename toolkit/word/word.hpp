@@ -178,8 +178,10 @@ constexpr Quotient divide(Accumulator dividend, Word divisor) {
   if (divisor.is_zero()) return {dividend, DivideStatus::divide_by_zero};
   const std::uint64_t n = dividend.magnitude();
   const std::uint64_t d = divisor.magnitude();
-  const std::uint64_t q = n / d;
-  const std::uint64_t r = n % d;
+  // Most dividends fit 32 bits; a 32-bit host divide is several times cheaper than a 64-bit one.
+  const bool narrow = n <= 0xFFFF'FFFFu;
+  const std::uint64_t q = narrow ? std::uint32_t(n) / std::uint32_t(d) : n / d;
+  const std::uint64_t r = n - q * d;
   const bool q_negative = dividend.negative() != divisor.negative();
   const auto q_mag = static_cast<std::uint32_t>(q & kWordMax);
   const auto r_mag = static_cast<std::uint32_t>(r);
