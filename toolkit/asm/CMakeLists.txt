@@ -1,1 +1,2 @@
-# sharp_asm: see issue tracker; populated by its module.
+add_library(sharp_asm syntax.cpp fields.cpp source_files.cpp assembler.cpp listing.cpp disassembler.cpp)
+target_link_libraries(sharp_asm PUBLIC sharp_isa sharp_image PRIVATE sharp_options fmt::fmt)

@@ -19,9 +19,10 @@ struct SourcePos {
   int line = 0;
   int column = 0;
   std::string str() const {
+    // Appended piecewise: GCC 12 at -O3 reports a false -Wrestrict for ":" + std::to_string(n).
     std::string s = file;
-    if (line > 0) s += ":" + std::to_string(line);
-    if (line > 0 && column > 0) s += ":" + std::to_string(column);
+    if (line > 0) s.append(":").append(std::to_string(line));
+    if (line > 0 && column > 0) s.append(":").append(std::to_string(column));
     return s;
   }
 };

@@ -1,0 +1,41 @@
+3*****
+3 EVERY FORM OF THE SOURCE SYNTAX, FOR THE ROUND-TRIP TEST (ASSEMBLE, DISASSEMBLE, ASSEMBLE).
+3*****
+* STL-STYLE EQUATES, A NUMBER AND AN ADDRESS
+LIMIT    EQU'-1800
+CELL     EQU'021000
+         BANK'2
+         ORG'0
+         ROUTINE
+MAIN     0'0                ENTRY WORD: RJP STORES THE RETURN HERE
+         ENTALK'LIMIT
+         STRAL'CELL
+         RJP'SUB
+         ENTALB'TABLE
+         ADDALB'TABLE+1
+         JPALZ'LOK+3
+         RSHA'3
+         LSHAL'17
+         CPA
+         SKPOV
+         ENTICR'2
+         IJP'MAIN
+TABLE    DATA'1,-1,0,-0,0777777,MAIN
+K100     CON'100,-100
+SCRATCH  RES'4
+         ROUTINE
+SUB      0'0
+         ENTAL'K100
+         MULAL'K100+1
+         DIVA'K100
+         SUBAL'SCRATCH
+         CL'SCRATCH+1
+         IJP'SUB
+         ORG'03777
+POOL     CON'07777,1
+         BANK'0
+         ORG'0100
+         077'07777
+         050'06105
+         050'07700
+         01'0
