@@ -22,6 +22,9 @@ struct Kinematics {
 };
 
 // The motion of the air at the aircraft, as the aerodynamics need it.
+// Signs (aircraft/environment, docs/environment.md): the air-relative velocity is
+// v_body - C_runway_to_body wind - gust_body, the air-relative rates are (p, q, r) - gust_rates, with
+// p_g = dw_g/dy, q_g = -dw_g/dx, r_g = dv_g/dx in body axes.
 struct AirMotion {
   Eigen::Vector3d wind_fps = Eigen::Vector3d::Zero();        // steady wind, runway axes
   Eigen::Vector3d gust_body_fps = Eigen::Vector3d::Zero();   // turbulence velocity, body axes

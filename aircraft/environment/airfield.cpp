@@ -1,0 +1,79 @@
+#include "aircraft/environment/airfield.hpp"
+
+#include <fmt/format.h>
+
+#include <numbers>
+
+#include "aircraft/environment/checks.hpp"
+#include "support/error.hpp"
+
+namespace sharp::aircraft::environment {
+
+namespace {
+
+void require_position(std::string_view what, const Eigen::Vector3d& p) {
+  for (int i = 0; i < 3; ++i) require_finite(fmt::format("{} position[{}]", what, i), p[i]);
+}
+
+void require_ordered(std::string_view what, double lo, double hi) {
+  require_finite(fmt::format("{} lower limit", what), lo);
+  require_finite(fmt::format("{} upper limit", what), hi);
+  if (!(lo < hi))
+    throw Error(fmt::format("environment: {} limits must satisfy lower < upper (got {} .. {})", what,
+                            lo, hi));
+}
+
+void validate_antenna(std::string_view what, const Antenna& a) {
+  require_position(what, a.position_ft);
+  require_finite(fmt::format("{} boresight", what), a.boresight_rad);
+  const Coverage& c = a.coverage;
+  require_ordered(fmt::format("{} azimuth coverage", what), c.azimuth_min_rad, c.azimuth_max_rad);
+  require_ordered(fmt::format("{} elevation coverage", what), c.elevation_min_rad,
+                  c.elevation_max_rad);
+  constexpr double kHalfPi = std::numbers::pi / 2;
+  if (c.azimuth_min_rad < -std::numbers::pi || c.azimuth_max_rad > std::numbers::pi ||
+      c.elevation_min_rad < -kHalfPi || c.elevation_max_rad > kHalfPi)
+    throw Error(fmt::format("environment: {} coverage must lie within azimuth -180..180 deg and "
+                            "elevation -90..90 deg",
+                            what));
+  require_positive(fmt::format("{} coverage range", what), c.range_max_ft);
+}
+
+Antenna antenna(Eigen::Vector3d position_ft, double az_half_deg, double el_min_deg,
+                double el_max_deg, double range_nmi) {
+  Antenna a;
+  a.position_ft = position_ft;
+  a.coverage = {-az_half_deg * kDegToRad, az_half_deg * kDegToRad, el_min_deg * kDegToRad,
+                el_max_deg * kDegToRad, range_nmi * kFtPerNmi};
+  return a;
+}
+
+}  // namespace
+
+void Airfield::validate() const {
+  require_finite("runway heading", runway_heading_mag_rad);
+  validate_antenna("MLS azimuth antenna", mls.azimuth);
+  validate_antenna("MLS DME antenna", mls.dme);
+  validate_antenna("MLS EL2 antenna", mls.elevation[kEl2]);
+  validate_antenna("MLS EL3 antenna", mls.elevation[kEl3]);
+  require_position("TACAN station", tacan.position_ft);
+  require_positive("TACAN range limit", tacan.range_max_ft);
+  require_positive("TACAN cone of confusion", tacan.cone_of_confusion_rad);
+  require_at_most("TACAN cone of confusion", tacan.cone_of_confusion_rad, std::numbers::pi / 2);
+}
+
+Airfield stoland_airfield() {
+  Airfield f;
+  // Azimuth and DME together 1,000 ft beyond the stop end of a 2,000-ft STOL runway; the approach
+  // elevation (EL2) 400 ft right of the threshold, where the report's -6 deg initial condition
+  // (XIC -6036 ft, HIC 632 ft) meets the ground; the flare elevation (EL3) beyond the touchdown zone.
+  // Azimuth coverage reaches 2 deg below the horizon so that rollout stays covered.
+  f.mls.azimuth = antenna({3000, 0, -10}, 40, -2, 15, 20);
+  f.mls.dme = antenna({3000, 0, -10}, 40, -2, 20, 20);
+  f.mls.elevation[kEl2] = antenna({0, 400, -5}, 40, 0.9, 15, 20);
+  f.mls.elevation[kEl3] = antenna({1200, 400, -3}, 20, 0, 10, 3);
+  f.tacan.position_ft = {1000, -2000, -15};
+  return f;
+}
+
+}  // namespace sharp::aircraft::environment
