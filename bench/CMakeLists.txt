@@ -5,3 +5,8 @@ function(sharp_bench name)
   add_executable(${name} ${B_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE sharp_options benchmark::benchmark ${B_LIBS})
 endfunction()
+
+sharp_bench(aircraft_cycle aircraft_cycle.cpp LIBS sharp_aircraft sharp_aircraft_environment)
+sharp_bench(environment_cycle environment_cycle.cpp LIBS sharp_aircraft_environment)
+sharp_bench(fixed_kernel fixed_kernel.cpp LIBS sharp_fixed)
+sharp_bench(emu_throughput emu_throughput.cpp LIBS sharp_emu)

@@ -2,6 +2,7 @@
 # "module/header.hpp" relative to this folder.
 add_subdirectory(support)
 add_subdirectory(word)
+add_subdirectory(random)
 add_subdirectory(fixed)
 add_subdirectory(isa)
 add_subdirectory(image)

@@ -1,3 +1,9 @@
 # The `sharp` command. Each subcommand lives in its own file and is declared in commands.hpp.
-add_executable(sharp main.cpp demo.cpp)
+add_executable(sharp main.cpp demo.cpp asm.cpp isa_doc.cpp)
 target_link_libraries(sharp PRIVATE sharp_options sharp_support sharp_word sharp_isa CLI11::CLI11)
+target_link_libraries(sharp PRIVATE sharp_asm sharp_image fmt::fmt nlohmann_json::nlohmann_json)
+target_sources(sharp PRIVATE emu.cpp debug.cpp)
+target_link_libraries(sharp PRIVATE sharp_emu)
+target_sources(sharp PRIVATE trim.cpp)
+target_link_libraries(sharp PRIVATE sharp_aircraft)
+target_link_libraries(sharp PRIVATE sharp_avionics_fixed)  # `sharp demo`: LATINT in NEWFI form

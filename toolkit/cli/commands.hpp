@@ -5,5 +5,10 @@
 namespace sharp::cli {
 
 void add_demo_command(CLI::App& app);
+void add_asm_commands(CLI::App& app);  // asm, disasm
+void add_isa_command(CLI::App& app);
+void add_emu_command(CLI::App& app);
+void add_debug_command(CLI::App& app);
+void add_trim_command(CLI::App& app);  // the C-8A's TRIM
 
 }  // namespace sharp::cli

@@ -10,6 +10,11 @@ int main(int argc, char** argv) {
   CLI::App app{"SHARP: one avionics routine in float, scaled-integer and 1819A assembly, in one loop"};
   app.require_subcommand(1);
   sharp::cli::add_demo_command(app);
+  sharp::cli::add_asm_commands(app);
+  sharp::cli::add_isa_command(app);
+  sharp::cli::add_emu_command(app);
+  sharp::cli::add_debug_command(app);
+  sharp::cli::add_trim_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
