@@ -44,7 +44,7 @@ namespace env = sharp::aircraft::environment;
 env::EnvironmentConfig stoland_environment() {
   env::EnvironmentConfig c;
   c.seed = sharp::random::Seed{1975};
-  c.wind = env::WindConfig::altitude_variable(env::stoland_wind(15 * env::kFpsPerKnot));
+  c.wind = env::WindConfig::altitude_variable(env::stoland_wind(15 * sharp::aircraft::kFpsPerKt));
   c.turbulence = env::TurbulenceConfig::mil_f_8785c(env::TurbulenceSeverity::moderate);
   return c;
 }

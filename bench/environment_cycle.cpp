@@ -13,7 +13,7 @@ namespace {
 env::EnvironmentConfig config(bool sensor_noise) {
   env::EnvironmentConfig c;
   c.seed = sharp::random::Seed{1975};
-  c.wind = env::WindConfig::altitude_variable(env::stoland_wind(15 * env::kFpsPerKnot));
+  c.wind = env::WindConfig::altitude_variable(env::stoland_wind(15 * sharp::aircraft::kFpsPerKt));
   c.turbulence = env::TurbulenceConfig::mil_f_8785c(env::TurbulenceSeverity::moderate);
   if (sensor_noise) {
     for (auto* group : {&c.sensors.accelerometer, &c.sensors.attitude, &c.sensors.rate_gyro})

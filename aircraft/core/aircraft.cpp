@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "aircraft/core/integrator.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 namespace sharp::aircraft {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 namespace sharp::aircraft {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 namespace sharp::aircraft {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 namespace sharp::aircraft {
 namespace {

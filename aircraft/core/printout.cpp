@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 namespace sharp::aircraft {
 namespace {

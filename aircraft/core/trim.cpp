@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 namespace sharp::aircraft {

@@ -43,8 +43,8 @@ Antenna antenna(Eigen::Vector3d position_ft, double az_half_deg, double el_min_d
                 double el_max_deg, double range_nmi) {
   Antenna a;
   a.position_ft = position_ft;
-  a.coverage = {-az_half_deg * kDegToRad, az_half_deg * kDegToRad, el_min_deg * kDegToRad,
-                el_max_deg * kDegToRad, range_nmi * kFtPerNmi};
+  a.coverage = {-az_half_deg * kRadPerDeg, az_half_deg * kRadPerDeg, el_min_deg * kRadPerDeg,
+                el_max_deg * kRadPerDeg, range_nmi * kFtPerNmi};
   return a;
 }
 

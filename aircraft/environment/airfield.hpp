@@ -9,7 +9,7 @@
 #include <array>
 #include <numbers>
 
-#include "aircraft/environment/units.hpp"
+#include "aircraft/units.hpp"
 
 namespace sharp::aircraft::environment {
 
@@ -17,10 +17,10 @@ namespace sharp::aircraft::environment {
 // azimuth from its boresight, positive to the right of an aircraft approaching the antenna; elevation
 // above the horizontal through its phase centre.
 struct Coverage {
-  double azimuth_min_rad = -40 * kDegToRad;
-  double azimuth_max_rad = 40 * kDegToRad;
+  double azimuth_min_rad = -40 * kRadPerDeg;
+  double azimuth_max_rad = 40 * kRadPerDeg;
   double elevation_min_rad = 0;
-  double elevation_max_rad = 15 * kDegToRad;
+  double elevation_max_rad = 15 * kRadPerDeg;
   double range_max_ft = 20 * kFtPerNmi;
 };
 
@@ -51,7 +51,7 @@ struct MlsSites {
 struct TacanSite {
   Eigen::Vector3d position_ft = Eigen::Vector3d::Zero();  // runway axes (z down)
   double range_max_ft = 100 * kFtPerNmi;
-  double cone_of_confusion_rad = 60 * kDegToRad;  // bearing invalid above this elevation angle
+  double cone_of_confusion_rad = 60 * kRadPerDeg;  // bearing invalid above this elevation angle
   bool radio_horizon = true;                      // range limited to the line of sight as well
 };
 

@@ -13,9 +13,9 @@ namespace {
 
 ErrorSpec angle_errors(double bias_sigma_deg, GaussMarkov bend_deg, double white_deg) {
   ErrorSpec e;
-  e.bias.sigma = bias_sigma_deg * kDegToRad;
-  e.correlated = {bend_deg.sigma * kDegToRad, bend_deg.bandwidth_rps};
-  e.white_sigma = white_deg * kDegToRad;
+  e.bias.sigma = bias_sigma_deg * kRadPerDeg;
+  e.correlated = {bend_deg.sigma * kRadPerDeg, bend_deg.bandwidth_rps};
+  e.white_sigma = white_deg * kRadPerDeg;
   return e;
 }
 

@@ -10,7 +10,7 @@
 
 #include "aircraft/environment/error_model.hpp"
 #include "aircraft/environment/streams.hpp"
-#include "aircraft/environment/units.hpp"
+#include "aircraft/units.hpp"
 #include "aircraft/state.hpp"
 #include "random/random.hpp"
 
@@ -19,7 +19,7 @@ namespace sharp::aircraft::environment {
 struct RadarAltimeter {
   Eigen::Vector3d antenna_body_ft = Eigen::Vector3d::Zero();  // from the CG, body axes
   double range_max_ft = 2500;
-  double attitude_limit_rad = 30 * kDegToRad;  // no valid return beyond this |phi| or |theta|
+  double attitude_limit_rad = 30 * kRadPerDeg;  // no valid return beyond this |phi| or |theta|
 };
 
 struct SensorErrors {

@@ -18,8 +18,8 @@ double radio_horizon_ft(double h1_ft, double h2_ft) {
 
 ErrorSpec bearing_spec(const TacanErrors& e) {
   ErrorSpec s;
-  s.bias = {e.gbias_deg * kDegToRad, e.vakgrd_deg * kDegToRad};
-  s.correlated = {e.sigc_deg * kDegToRad, e.omegal_rps};
+  s.bias = {e.gbias_deg * kRadPerDeg, e.vakgrd_deg * kRadPerDeg};
+  s.correlated = {e.sigc_deg * kRadPerDeg, e.omegal_rps};
   return s;
 }
 

@@ -5,18 +5,17 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 
 #include "aircraft/environment/checks.hpp"
 #include "aircraft/environment/streams.hpp"
 #include "aircraft/environment/wind.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 namespace sharp::aircraft::environment {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 constexpr double kSqrt3 = 1.7320508075688772935;
 constexpr double kLowAltitudeTop = 1000;   // ft: the low-altitude forms hold up to here
 constexpr double kHighAltitudeBase = 2000;  // ft: the medium/high-altitude forms hold from here
@@ -126,9 +125,9 @@ double mil_f_8785c_high_altitude_sigma(int curve, double height_ft) {
 
 TurbulenceConfig TurbulenceConfig::mil_f_8785c(TurbulenceSeverity severity) {
   switch (severity) {
-    case TurbulenceSeverity::light: return mil_f_8785c(15 * kFpsPerKnot, 3);
-    case TurbulenceSeverity::moderate: return mil_f_8785c(30 * kFpsPerKnot, 4);
-    case TurbulenceSeverity::severe: return mil_f_8785c(45 * kFpsPerKnot, 6);
+    case TurbulenceSeverity::light: return mil_f_8785c(15 * kFpsPerKt, 3);
+    case TurbulenceSeverity::moderate: return mil_f_8785c(30 * kFpsPerKt, 4);
+    case TurbulenceSeverity::severe: return mil_f_8785c(45 * kFpsPerKt, 6);
   }
   throw Error("environment: unknown turbulence severity");
 }

@@ -46,7 +46,7 @@ class WindProfile {
 // docs/environment.md): an altitude-variable wind tabulated from the MIL-F-8785C terminal boundary
 // layer (z0 = 0.15 ft): `w20_fps` at 20 ft, 1.80 W20 at 1,000 ft and above, from `surface_from_rad` at
 // the ground, veering `veer_rad` (clockwise, linearly in height) up to 1,000 ft.
-WindProfile stoland_wind(double w20_fps = 15 * kFpsPerKnot, double surface_from_rad = 0,
+WindProfile stoland_wind(double w20_fps = 15 * kFpsPerKt, double surface_from_rad = 0,
                          double veer_rad = 0);
 
 enum class WindKind { zero = 1, altitude_variable = 2, fixed = 4 };  // the values of IWIND

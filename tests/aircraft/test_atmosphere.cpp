@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "aircraft/core/atmosphere.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 using namespace sharp::aircraft;

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "aircraft/core/controls.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 using namespace sharp::aircraft;
 

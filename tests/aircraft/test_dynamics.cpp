@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "aircraft/core/linear_model.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 using namespace sharp::aircraft;
 

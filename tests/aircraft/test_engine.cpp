@@ -6,7 +6,7 @@
 
 #include "aircraft/core/calibrate/targets.hpp"
 #include "aircraft/core/engine.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 using namespace sharp::aircraft;
 

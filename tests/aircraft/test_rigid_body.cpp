@@ -7,7 +7,7 @@
 
 #include "aircraft/core/integrator.hpp"
 #include "aircraft/core/rigid_body.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 using namespace sharp::aircraft;

@@ -9,7 +9,7 @@
 #include "aircraft/core/calibrate/targets.hpp"
 #include "aircraft/core/integrator.hpp"
 #include "aircraft/core/trim.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 #include "support/error.hpp"
 
 using namespace sharp::aircraft;

@@ -9,6 +9,9 @@
 #include "aircraft/environment/environment.hpp"
 #include "support/error.hpp"
 
+using sharp::aircraft::kFpsPerKt;
+using sharp::aircraft::kFtPerNmi;
+using sharp::aircraft::kRadPerDeg;
 using namespace sharp::aircraft::environment;
 using sharp::aircraft::AirMotion;
 using sharp::aircraft::Kinematics;
@@ -19,7 +22,7 @@ namespace {
 EnvironmentConfig stormy(Seed seed) {
   EnvironmentConfig c;
   c.seed = seed;
-  c.wind = WindConfig::altitude_variable(stoland_wind(15 * kFpsPerKnot, 20 * kDegToRad));
+  c.wind = WindConfig::altitude_variable(stoland_wind(15 * kFpsPerKt, 20 * kRadPerDeg));
   c.turbulence = TurbulenceConfig::mil_f_8785c(TurbulenceSeverity::moderate);
   c.sensors.accelerometer[2].white_sigma = 0.1;
   return c;
@@ -32,7 +35,7 @@ Kinematics on_glide_path(double t) {
   const double ground_speed = 122.2, sink = 12.8;
   k.position_ft = {-6036 + ground_speed * t, -12, -632 + sink * t};
   k.velocity_fps = {ground_speed, 0, sink};
-  k.euler_rad = {0, -8.26 * kDegToRad, 0};
+  k.euler_rad = {0, -8.26 * kRadPerDeg, 0};
   k.specific_force_fps2 = {-4.6, 0, -31.9};
   k.true_airspeed_fps = 122.9;
   return k;
@@ -93,15 +96,15 @@ TEST_CASE("the turbulence does not depend on whether or how the navaids and sens
 
 TEST_CASE("the environment reports WINDC's mean wind in the report's terms") {
   EnvironmentConfig c;
-  c.airfield.runway_heading_mag_rad = 270 * kDegToRad;
-  c.wind = WindConfig::fixed(30, 300 * kDegToRad);
+  c.airfield.runway_heading_mag_rad = 270 * kRadPerDeg;
+  c.wind = WindConfig::fixed(30, 300 * kRadPerDeg);
   Environment env(c);
   const AirMotion a = env.air_motion(on_glide_path(0), 0.025);
   CHECK(env.mean_wind().speed_fps == 30);                                   // VOS
-  CHECK(env.mean_wind().to_mag_rad / kDegToRad == Approx(120));             // PSIWND
-  CHECK(env.mean_wind().from_runway_rad / kDegToRad == Approx(30));         // AMWP
-  CHECK(a.wind_fps.x() == Approx(-30 * std::cos(30 * kDegToRad)));         // headwind component
-  CHECK(a.wind_fps.y() == Approx(-30 * std::sin(30 * kDegToRad)));         // from the right
+  CHECK(env.mean_wind().to_mag_rad / kRadPerDeg == Approx(120));             // PSIWND
+  CHECK(env.mean_wind().from_runway_rad / kRadPerDeg == Approx(30));         // AMWP
+  CHECK(a.wind_fps.x() == Approx(-30 * std::cos(30 * kRadPerDeg)));         // headwind component
+  CHECK(a.wind_fps.y() == Approx(-30 * std::sin(30 * kRadPerDeg)));         // from the right
   CHECK(a.gust_body_fps.isZero());                                          // ITURB off
 }
 

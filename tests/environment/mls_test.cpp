@@ -11,6 +11,9 @@
 #include "statistics.hpp"
 #include "support/error.hpp"
 
+using sharp::aircraft::kFpsPerKt;
+using sharp::aircraft::kFtPerNmi;
+using sharp::aircraft::kRadPerDeg;
 using namespace sharp::aircraft::environment;
 using sharp::random::Seed;
 
@@ -62,9 +65,9 @@ TEST_CASE("each function is valid inside its own coverage volume only") {
   const Antenna& az = f.mls.azimuth;
   SECTION("azimuth sector") {
     const double x = -7000, ahead = 3000 - x;
-    CHECK(view_from(az, {x, ahead * std::tan(39.9 * kDegToRad), -300}).in_coverage);
-    CHECK_FALSE(view_from(az, {x, ahead * std::tan(40.1 * kDegToRad), -300}).in_coverage);
-    CHECK_FALSE(view_from(az, {x, -ahead * std::tan(40.1 * kDegToRad), -300}).in_coverage);
+    CHECK(view_from(az, {x, ahead * std::tan(39.9 * kRadPerDeg), -300}).in_coverage);
+    CHECK_FALSE(view_from(az, {x, ahead * std::tan(40.1 * kRadPerDeg), -300}).in_coverage);
+    CHECK_FALSE(view_from(az, {x, -ahead * std::tan(40.1 * kRadPerDeg), -300}).in_coverage);
   }
   SECTION("vertical coverage, seen from the antenna itself") {
     CHECK_FALSE(view_from(az, {2000, 0, -600}).in_coverage);  // 30 deg above the azimuth antenna
@@ -107,18 +110,18 @@ TEST_CASE("section 5.2 regression: azimuth stays valid while passing over the fi
 TEST_CASE("biases apply always, noise only with its switch") {
   const Airfield f = stoland_airfield();
   MlsErrors e = MlsErrors::reconstructed();
-  e.azimuth.bias = {0.1 * kDegToRad, 0};  // ABIAS 0.1 deg
+  e.azimuth.bias = {0.1 * kRadPerDeg, 0};  // ABIAS 0.1 deg
   e.dme.bias = {50, 0};                   // RBIAS 50 ft
-  e.elevation[kEl2].bias = {-0.05 * kDegToRad, 0};
+  e.elevation[kEl2].bias = {-0.05 * kRadPerDeg, 0};
   e.nois1 = e.nois2 = e.nois3 = false;
   Navmls quiet(f.mls, e, Seed{8});
   const AntennaView az = view_from(f.mls.azimuth, kOnApproach);
   const AntennaView el2 = view_from(f.mls.elevation[kEl2], kOnApproach);
   for (int i = 0; i < 5; ++i) {
     const MlsSignals s = quiet.generate(kOnApproach, 0.05);
-    CHECK(s.azimuth_rad == Approx(az.azimuth_rad + 0.1 * kDegToRad).epsilon(1e-14));
+    CHECK(s.azimuth_rad == Approx(az.azimuth_rad + 0.1 * kRadPerDeg).epsilon(1e-14));
     CHECK(s.dme_ft == Approx(az.range_ft + 50).epsilon(1e-14));
-    CHECK(s.elevation_rad[kEl2] == Approx(el2.elevation_rad - 0.05 * kDegToRad).epsilon(1e-14));
+    CHECK(s.elevation_rad[kEl2] == Approx(el2.elevation_rad - 0.05 * kRadPerDeg).epsilon(1e-14));
   }
   // NOIS4 stayed on: EL3 is noisy.
   CHECK(quiet.generate(kOnApproach, 0.05).elevation_rad[kEl3] !=
@@ -139,7 +142,7 @@ TEST_CASE("MLS noise has the configured level and each switch touches its own fu
     const MlsSignals b = dme_off.generate(kOnApproach, 0.05);
     CHECK(a.azimuth_rad == b.azimuth_rad);
     CHECK(a.elevation_rad == b.elevation_rad);
-    az_error.push_back((a.azimuth_rad - true_az) / kDegToRad);
+    az_error.push_back((a.azimuth_rad - true_az) / kRadPerDeg);
   }
   // Gauss-Markov 0.05 deg plus white 0.03 deg: 0.0583 deg in all (2,000 s, 1,000 correlation times).
   CHECK(std::sqrt(sharp::test::variance(az_error)) == Approx(std::hypot(0.05, 0.03)).epsilon(0.06));

@@ -11,6 +11,9 @@
 #include "statistics.hpp"
 #include "support/error.hpp"
 
+using sharp::aircraft::kFpsPerKt;
+using sharp::aircraft::kFtPerNmi;
+using sharp::aircraft::kRadPerDeg;
 using namespace sharp::aircraft::environment;
 using sharp::random::Seed;
 namespace st = sharp::test;
@@ -42,16 +45,16 @@ const Eigen::Vector3d kTacanRegion{-13970, -22600, -2100};  // Table 4.5 initial
 TEST_CASE("TACAN bearing and slant range against hand-computed geometry") {
   TacanSite site;
   site.position_ft = {1000, -2000, -15};
-  Vortc tacan(site, 30 * kDegToRad, exact(), Seed{1});
+  Vortc tacan(site, 30 * kRadPerDeg, exact(), Seed{1});
   const TacanSignals s = tacan.generate(kTacanRegion, 0.05);
-  CHECK(s.bearing_rad / kDegToRad == Approx(263.99413155480556).epsilon(1e-12));
+  CHECK(s.bearing_rad / kRadPerDeg == Approx(263.99413155480556).epsilon(1e-12));
   CHECK(s.range_ft == Approx(25550.11007804076).epsilon(1e-12));
   CHECK(s.bearing_valid);
   CHECK(s.range_valid);
   // Along runway x from the station: the runway heading; to its right: 90 deg more; bearings wrap.
-  CHECK(view_from(site, 30 * kDegToRad, {9000, -2000, -500}).bearing_rad / kDegToRad == Approx(30));
-  CHECK(view_from(site, 30 * kDegToRad, {1000, 5000, -500}).bearing_rad / kDegToRad == Approx(120));
-  CHECK(view_from(site, 300 * kDegToRad, {1000, 5000, -500}).bearing_rad / kDegToRad == Approx(30));
+  CHECK(view_from(site, 30 * kRadPerDeg, {9000, -2000, -500}).bearing_rad / kRadPerDeg == Approx(30));
+  CHECK(view_from(site, 30 * kRadPerDeg, {1000, 5000, -500}).bearing_rad / kRadPerDeg == Approx(120));
+  CHECK(view_from(site, 300 * kRadPerDeg, {1000, 5000, -500}).bearing_rad / kRadPerDeg == Approx(30));
 }
 
 TEST_CASE("TACAN validity: cone of confusion, range limit and radio horizon") {
@@ -84,7 +87,7 @@ TEST_CASE("TACAN noise: SIGC/OMEGAL on bearing, DMEB/OMEGAS on range, switched b
   std::vector<double> bearing, range;
   for (int i = 0; i < 100000; ++i) {
     const TacanSignals s = tacan.generate(kTacanRegion, 0.05);
-    bearing.push_back(wrap_pi(s.bearing_rad - truth.bearing_rad) / kDegToRad);
+    bearing.push_back(wrap_pi(s.bearing_rad - truth.bearing_rad) / kRadPerDeg);
     range.push_back(s.range_ft - truth.range_ft);
   }
   // 5,000 s: 2,500 bearing and 5,000 range correlation times.
@@ -107,7 +110,7 @@ TEST_CASE("TACAN biases: GBIAS fixed, VAKGRD drawn once per run, DMBIAS fixed") 
   e.dmbias_ft = -80;
   Vortc fixed(site, 0, e, Seed{1});
   const TacanSignals s = fixed.generate(kTacanRegion, 0.05);
-  CHECK(s.bearing_rad == Approx(truth.bearing_rad + 0.25 * kDegToRad).epsilon(1e-14));
+  CHECK(s.bearing_rad == Approx(truth.bearing_rad + 0.25 * kRadPerDeg).epsilon(1e-14));
   CHECK(s.range_ft == Approx(truth.range_ft - 80).epsilon(1e-14));
 
   e.gbias_deg = 0;
@@ -117,7 +120,7 @@ TEST_CASE("TACAN biases: GBIAS fixed, VAKGRD drawn once per run, DMBIAS fixed") 
     Vortc t(site, 0, e, sharp::random::derive(Seed{1975}, run));
     const double first = t.generate(kTacanRegion, 0.05).bearing_rad;
     CHECK(t.generate(kTacanRegion, 0.05).bearing_rad == first);  // constant within a run
-    station_error.push_back(wrap_pi(first - truth.bearing_rad) / kDegToRad);
+    station_error.push_back(wrap_pi(first - truth.bearing_rad) / kRadPerDeg);
   }
   CHECK(std::sqrt(st::variance(station_error)) == Approx(0.5).epsilon(0.12));
   CHECK(std::abs(st::mean(station_error)) < 0.07);
@@ -140,7 +143,7 @@ TEST_CASE("DT12 is the interval between TACAN noise updates") {
 TEST_CASE("section 5.2 regression: one TACAN antenna location serves the aircraft and the avionics") {
   EnvironmentConfig c;
   c.tacan = exact();
-  c.airfield.runway_heading_mag_rad = 62 * kDegToRad;
+  c.airfield.runway_heading_mag_rad = 62 * kRadPerDeg;
   c.airfield.tacan.position_ft = {1750, -3300, -25};
   Environment env(c);
   sharp::aircraft::Kinematics k;

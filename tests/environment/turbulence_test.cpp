@@ -14,6 +14,9 @@
 #include "statistics.hpp"
 #include "support/error.hpp"
 
+using sharp::aircraft::kFpsPerKt;
+using sharp::aircraft::kFtPerNmi;
+using sharp::aircraft::kRadPerDeg;
 using namespace sharp::aircraft::environment;
 using sharp::random::Seed;
 namespace st = sharp::test;
@@ -109,9 +112,9 @@ TEST_CASE("MIL-F-8785C intensities and scale lengths against hand values") {
 TEST_CASE("the light, moderate and severe presets follow MIL-F-8785C") {
   const auto light = TurbulenceConfig::mil_f_8785c(TurbulenceSeverity::light);
   const auto severe = TurbulenceConfig::mil_f_8785c(TurbulenceSeverity::severe);
-  CHECK(light.w20_fps == Approx(15 * kFpsPerKnot));
+  CHECK(light.w20_fps == Approx(15 * kFpsPerKt));
   CHECK(light.exceedance_curve == 3);
-  CHECK(severe.w20_fps == Approx(45 * kFpsPerKnot));
+  CHECK(severe.w20_fps == Approx(45 * kFpsPerKt));
   CHECK(severe.exceedance_curve == 6);
   CHECK(mil_f_8785c_high_altitude_sigma(6, 7500) == Approx(23.6));
   CHECK(mil_f_8785c_high_altitude_sigma(3, 20000) == Approx((4.6 + 2.7) / 2));

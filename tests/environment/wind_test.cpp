@@ -7,10 +7,13 @@
 #include "aircraft/environment/wind.hpp"
 #include "support/error.hpp"
 
+using sharp::aircraft::kFpsPerKt;
+using sharp::aircraft::kFtPerNmi;
+using sharp::aircraft::kRadPerDeg;
 using namespace sharp::aircraft::environment;
 
 namespace {
-constexpr double kDeg = kDegToRad;
+constexpr double kDeg = kRadPerDeg;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
@@ -74,7 +77,7 @@ TEST_CASE("a tabulated profile interpolates, wraps directions and steps at a kni
 }
 
 TEST_CASE("the reconstructed STOLAND wind is an editable altitude-variable table") {
-  const double w20 = 15 * kFpsPerKnot;
+  const double w20 = 15 * kFpsPerKt;
   const WindProfile p = stoland_wind(w20, 30 * kDeg, 20 * kDeg);
   CHECK(p.at(20).speed_fps == Approx(w20));
   CHECK(p.at(0).speed_fps == 0);

@@ -14,7 +14,7 @@
 #include "aircraft/core/calibrate/targets.hpp"
 #include "aircraft/core/engine.hpp"
 #include "aircraft/core/trim.hpp"
-#include "aircraft/core/units.hpp"
+#include "aircraft/units.hpp"
 
 namespace sharp::aircraft::calibration {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
-// Unit conversions and physical constants used throughout the aircraft model. The model computes in
-// feet, slugs, pounds, seconds and radians; knots and degrees appear only at its edges.
+// Unit conversions and physical constants of the aircraft and its environment. Both compute in feet,
+// slugs, pounds, seconds and radians; knots, degrees and nautical miles appear only at their edges.
 
 namespace sharp::aircraft {
 
@@ -9,6 +9,7 @@ inline constexpr double kRadPerDeg = kPi / 180.0;
 inline constexpr double kDegPerRad = 180.0 / kPi;
 inline constexpr double kFtPerM = 1.0 / 0.3048;
 inline constexpr double kFpsPerKt = 1852.0 / 3600.0 * kFtPerM;  // 1.6878 ft/s per knot
+inline constexpr double kFtPerNmi = 1852.0 * kFtPerM;
 inline constexpr double kGravityFps2 = 9.80665 * kFtPerM;        // standard gravity, 32.174 ft/s^2
 inline constexpr double kFtLbPerSecPerHp = 550.0;
 inline constexpr double kRadPerSecPerRpm = 2.0 * kPi / 60.0;
