@@ -10,6 +10,15 @@ function(sharp_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${name})
 endfunction()
 
+# A test that runs the built `sharp` and reads the source tree (tests/support/sharp_process.hpp).
+function(sharp_test_runs_cli name)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SHARP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             SHARP_BINARY="$<TARGET_FILE:sharp>")
+  target_link_libraries(${name} PRIVATE fmt::fmt)
+  add_dependencies(${name} sharp)
+endfunction()
+
 add_subdirectory(word)
 add_subdirectory(fixed)
 add_subdirectory(isa)

@@ -1,11 +1,5 @@
 // `sharp asm`, `sharp disasm` and `sharp isa`, run end to end as a user runs them.
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -13,50 +7,15 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image_io.hpp"
-#include "tests/asm/paths.hpp"
+#include "tests/support/sharp_process.hpp"
 
 namespace fs = std::filesystem;
+using sharp::test::read_file;
+using sharp::test::Run;
+using sharp::test::Scratch;
 using sharp::test::source_path;
 
 namespace {
-
-struct Run {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// A scratch folder of its own for each test case (CTest runs them in parallel).
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : dir_(fs::temp_directory_path() / ("sharp-asm-cli-" + name + "-" + std::to_string(getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~Scratch() { fs::remove_all(dir_); }
-  fs::path path(const std::string& name) const { return dir_ / name; }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path(name), std::ios::binary) << text;
-    return path(name);
-  }
-  Run sharp(const std::string& args) const {
-    const std::string command = fmt::format("'{}' {} >'{}' 2>'{}'", sharp::test::sharp_binary().string(),
-                                            args, path("out").string(), path("err").string());
-    const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(path("out")), read_file(path("err"))};
-  }
-
- private:
-  fs::path dir_;
-};
 
 std::string latint_files() {
   return fmt::format("'{}' '{}'", source_path("avionics-1819/constants.s").string(),

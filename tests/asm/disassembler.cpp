@@ -13,7 +13,7 @@
 #include "asm/disassembler.hpp"
 #include "asm/listing.hpp"
 #include "isa/isa.hpp"
-#include "tests/asm/paths.hpp"
+#include "tests/support/sharp_process.hpp"
 
 namespace as = sharp::assembler;
 namespace image = sharp::image;

@@ -8,7 +8,7 @@
 
 #include "asm/assembler.hpp"
 #include "asm/listing.hpp"
-#include "tests/asm/paths.hpp"
+#include "tests/support/sharp_process.hpp"
 
 namespace as = sharp::assembler;
 
