@@ -12,7 +12,7 @@ case "$mode" in run|test) ;; *) echo "usage: scripts/setup.sh run|test" >&2; exi
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev libcli11-dev catch2 libfmt-dev nlohmann-json3-dev
-  libtomlplusplus-dev libbenchmark-dev
+  libbenchmark-dev
 )
 
 install_missing() {
