@@ -13,6 +13,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev libcli11-dev catch2 libfmt-dev nlohmann-json3-dev
   libbenchmark-dev
+  chromium-headless-shell  # tests/report: the HTML report is checked in a real browser
 )
 
 install_missing() {

@@ -1,0 +1,2 @@
+sharp_test(test_report sample.cpp validate.cpp terminal.cpp csv.cpp html.cpp downsample.cpp browser.cpp
+           LIBS sharp_report nlohmann_json::nlohmann_json fmt::fmt)

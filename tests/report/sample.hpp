@@ -1,0 +1,72 @@
+#pragma once
+// Report documents for the tests, built the way the harness builds them (docs/reports.md).
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace sharp::test {
+
+// A passing three-way comparison of the attitude-hold scenario (float, fixed, 1819) over `frames`
+// frames of 0.05 s: 2 banks, 3 routines, 3 trajectory variables, 4 cell and 2 trajectory comparisons
+// (one excused by an exception), 3 overflow sites (one unexplained), cycles measured (1819) and
+// estimated (fixed).
+nlohmann::json sample_document(std::size_t frames = 600);
+
+// The awkward case: names that need escaping, no overflows, null wherever the schema allows it, a
+// failing verdict, no core, a configuration without routine timings, a gap in a time history.
+nlohmann::json awkward_document();
+
+// A folder of the test's own, removed afterwards.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& name)
+      : dir_(std::filesystem::temp_directory_path() / fmt::format("sharp-report-{}-{}", name, getpid())) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~Scratch() { std::filesystem::remove_all(dir_); }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  std::filesystem::path path(const std::string& name) const { return dir_ / name; }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+inline std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// The text between `open` and the next `close` after position `from`; empty when there is none.
+inline std::string between(const std::string& text, const std::string& open, const std::string& close,
+                           std::size_t from = 0) {
+  const auto begin = text.find(open, from);
+  if (begin == std::string::npos) return "";
+  const auto end = text.find(close, begin + open.size());
+  return end == std::string::npos ? "" : text.substr(begin + open.size(), end - begin - open.size());
+}
+
+inline std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+}  // namespace sharp::test
