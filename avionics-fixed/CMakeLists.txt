@@ -1,5 +1,10 @@
-# sharp_avionics_fixed: the NEWFI (scaled-integer) forms of the avionics routines. Headers are
-# included as "avionics-fixed/<routine>.hpp" from the repository root.
+# sharp_stl: the STOLAND STL common block, one definition in stl_cells.def and stl_routine_cells.def
+# (docs/stl.md). sharp_avionics_fixed: the NEWFI (scaled-integer) forms of the avionics routines.
+# Headers are included as "avionics-fixed/<name>.hpp" from the repository root.
+add_library(sharp_stl stl.cpp)
+target_include_directories(sharp_stl PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sharp_stl PUBLIC sharp_common sharp_fixed PRIVATE sharp_options)
+
 add_library(sharp_avionics_fixed latint.cpp)
 target_include_directories(sharp_avionics_fixed PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed PRIVATE sharp_options)
+target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed sharp_stl PRIVATE sharp_options)

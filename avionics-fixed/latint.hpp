@@ -1,43 +1,30 @@
 #pragma once
 // LATINT, the report's Fig. 2.3 ("SUBROUTINE TO INITIALIZE LATERAL INTEGRATOR FOR ANY LATERAL MODE
-// THAT USES INTEGRAL"), in NEWFI form. The EQUIVALENCE becomes the cell table below, the statements
-// are the FORTRAN's. Scales and the deductions behind them: docs/scaled-types.md.
+// THAT USES INTEGRAL"), in NEWFI form. The EQUIVALENCE is the STL table's, the statements are the
+// FORTRAN's. Scales and the deductions behind them: docs/scaled-types.md.
 //
 // One documented difference from the 1819A listing (Fig. 2.2): its JPALP also jumps on +0, so at
 // |PHICOM| = 1800 exactly the listing clears DZG5 while the FORTRAN's .GT. does not. The NEWFI
 // follows the FORTRAN; the closed-loop harness reports this as a fixed-vs-1819A exception.
 
-#include <ratio>
-
+#include "avionics-fixed/stl.hpp"
 #include "fixed/fixed.hpp"
 
 namespace sharp::avionics_fixed {
 
-// Appendix B: angles are degrees x 360 (so 1800 is the "5 DEGREES" of the comment).
-using RollAngle = fixed::Scaled<std::ratio<360>, fixed::unit::deg>;
-// The divide by 1000 that narrows IZG5*ILATD2 into PHICOM's scale makes LATD2 a gain x 1000.
-using Gain1000 = fixed::Scaled<std::ratio<1000>, fixed::unit::one>;
-// HORNAV (Mode12, B-3): a mode discrete, non-zero when engaged.
-using Discrete = fixed::Scaled<std::ratio<1>, fixed::unit::discrete>;
-
 // EQUIVALENCE (IAL,IA(6)),(IDZG5,IA(534)),(ILATD2,IA(193)),(IHRNAV,IA(152)),(IPHCOM,IA(220)),
-// (IZG5,IA(651)). Appendix B-3 agrees: IAL 6, ILATD2 193, IHRNAV 152, and the arrays IDZG (first
-// cell 530) and IZG (first cell 647) put IDZG(5) at 534 and IZG(5) at 651.
-namespace latint_cells {
-inline constexpr fixed::Cell<RollAngle> IAL{"IAL", 6};  // the AL register as the FORTRAN models it
-inline constexpr fixed::Cell<RollAngle> IDZG5{"IDZG5", 534};
-inline constexpr fixed::Cell<Gain1000> ILATD2{"ILATD2", 193};
-inline constexpr fixed::Cell<Discrete> IHRNAV{"IHRNAV", 152};
-inline constexpr fixed::Cell<RollAngle> IPHCOM{"IPHCOM", 220};
-inline constexpr fixed::Cell<RollAngle> IZG5{"IZG5", 651};
-}  // namespace latint_cells
+// (IZG5,IA(651)): the cells are the STL table's (stl_cells.def, stl_routine_cells.def), where
+// Appendix B-3 puts IAL at 6, ILATD2 at 193, IHRNAV at 152, and the arrays IDZG (first cell 530)
+// and IZG (first cell 647) give IDZG5 = IDZG(5) and IZG5 = IZG(5).
+// Angles are degrees x 360 (so 1800 is the "5 DEGREES" of the comment).
+using RollAngle = stl::quantity_t<stl::IPHCOM>;
 
 inline constexpr fixed::Routine kLatint{"LATINT"};
 
 template <fixed::policy P>
 void latint(fixed::CellBlock stl) {
   using namespace fixed::literals;
-  namespace cell = latint_cells;
+  namespace cell = sharp::stl;
   const fixed::RoutineScope<P> routine{kLatint};
   auto IAL = fixed::bind<P>(cell::IAL, stl);
   auto IDZG5 = fixed::bind<P>(cell::IDZG5, stl);

@@ -1,14 +1,60 @@
 #pragma once
-// The STOLAND avionics common block as the NEWFI routines see it: COMMON /STL/ IA(1400) of Fig. 2.3,
-// one 18-bit word per cell, cells numbered from 1 as in the FORTRAN and Appendix B-3.
+// The STOLAND avionics common block, COMMON /STL/ IA(1400) of Fig. 2.3: one 18-bit word per cell,
+// cells numbered from 1 as in the FORTRAN and Appendix B-3. Its one definition is the pair of
+// X-macro tables stl_cells.def (Appendix B) and stl_routine_cells.def (cells the routines add); from
+// them come the typed NEWFI cells below, the runtime table (`table()`, `sharp stl`) and the 1819A
+// include the listings assemble with (docs/stl.md).
 #include <array>
 #include <cstddef>
+#include <ratio>
+#include <string>
+#include <type_traits>
 
+#include "common/common_block.hpp"
+#include "fixed/fixed.hpp"
 #include "word/word.hpp"
 
-namespace sharp::avionics_fixed {
+namespace sharp::stl {
 
-inline constexpr std::size_t kStlCells = 1400;
-using StlCommon = std::array<word::Word, kStlCells>;
+inline constexpr std::size_t kCells = 1400;
+using StlCommon = std::array<word::Word, kCells>;
 
-}  // namespace sharp::avionics_fixed
+// The quantity a cell, array or alias descriptor holds: quantity_t<IPHCOM> is deg x 360.
+template <const auto& Descriptor>
+using quantity_t = typename std::remove_cvref_t<decltype(Descriptor)>::quantity;
+
+namespace detail {
+// The cell an alias names: the scalar itself (index 0) or the array's element, checked at compile time.
+template <class Q>
+consteval int aliased(const fixed::Cell<Q>& target, int index) {
+  if (index != 0) throw "an alias of a scalar has index 0";
+  return target.number;
+}
+template <class Q, std::size_t N>
+consteval int aliased(const fixed::CellArray<Q, N>& target, int index) {
+  if (index < 1 || index > static_cast<int>(N)) throw "an alias of an array element has an index in 1..N";
+  return target.first() + index - 1;
+}
+}  // namespace detail
+
+#define STL_QUANTITY(NUM, DEN, UNIT) fixed::Scaled<typename std::ratio<NUM, DEN>::type, fixed::unit::UNIT>
+#define STL_CELL(NAME, LABEL, CELL, NUM, DEN, UNIT, ADDRESS, DESCRIPTION, EVIDENCE) \
+  inline constexpr fixed::Cell<STL_QUANTITY(NUM, DEN, UNIT)> NAME{#NAME, CELL};
+#define STL_ARRAY(NAME, LABEL, FIRST, COUNT, NUM, DEN, UNIT, ADDRESS, DESCRIPTION, EVIDENCE) \
+  static_assert(COUNT > 1, #NAME ": an array has at least two elements; a single cell is an STL_CELL"); \
+  inline constexpr fixed::CellArray<STL_QUANTITY(NUM, DEN, UNIT), COUNT> NAME{#NAME, FIRST};
+#define STL_ALIAS(NAME, LABEL, TARGET, INDEX, ADDRESS, EVIDENCE) \
+  inline constexpr fixed::Cell<quantity_t<TARGET>> NAME{#NAME, detail::aliased(TARGET, INDEX)};
+#include "avionics-fixed/stl_cells.def"
+#include "avionics-fixed/stl_routine_cells.def"
+#undef STL_ALIAS
+#undef STL_ARRAY
+#undef STL_CELL
+#undef STL_QUANTITY
+
+// Every cell, array and alias of the .def tables with its 1819A address, built once.
+const common::CommonBlock& table();
+// The 1819A include of the block (what `sharp stl --include` writes), for assembling in memory.
+std::string assembler_include();
+
+}  // namespace sharp::stl

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "image/image_io.hpp"
+#include "tests/support/avionics_1819.hpp"
 #include "tests/support/sharp_process.hpp"
 
 namespace fs = std::filesystem;
@@ -17,16 +18,17 @@ using sharp::test::source_path;
 
 namespace {
 
-std::string latint_files() {
-  return fmt::format("'{}' '{}'", source_path("avionics-1819/constants.s").string(),
-                     source_path("avionics-1819/latint.s").string());
+// The report's LATINT and the generated STL include it needs, in the scratch folder `s`.
+std::string latint_files(const Scratch& s) {
+  return fmt::format("'{}' '{}' {}", source_path("avionics-1819/constants.s").string(),
+                     source_path("avionics-1819/latint.s").string(), sharp::test::stl_include_argument(s));
 }
 
 }  // namespace
 
 TEST_CASE("sharp asm writes the image and the listing and prints the core size") {
   const Scratch s("asm");
-  const Run r = s.sharp("asm " + latint_files() + " -o '" + s.path("l.img").string() + "' --listing '" +
+  const Run r = s.sharp("asm " + latint_files(s) + " -o '" + s.path("l.img").string() + "' --listing '" +
                         s.path("l.lst").string() + "'");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -43,7 +45,7 @@ TEST_CASE("sharp asm writes the image and the listing and prints the core size")
 
 TEST_CASE("sharp asm --json summarises the assembly") {
   const Scratch s("json");
-  const Run r = s.sharp("asm " + latint_files() + " --json");
+  const Run r = s.sharp("asm " + latint_files(s) + " --json");
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["ok"] == true);
@@ -91,7 +93,7 @@ TEST_CASE("sharp asm reports every error with file:line:column and exits 1") {
 TEST_CASE("sharp disasm lists an image, as a listing, as source and as JSON") {
   const Scratch s("disasm");
   const std::string image = s.path("l.img").string();
-  REQUIRE(s.sharp("asm " + latint_files() + " -o '" + image + "'").exit_code == 0);
+  REQUIRE(s.sharp("asm " + latint_files(s) + " -o '" + image + "'").exit_code == 0);
 
   const Run listing = s.sharp("disasm '" + image + "'");
   REQUIRE(listing.exit_code == 0);

@@ -13,6 +13,7 @@
 #include "asm/disassembler.hpp"
 #include "asm/listing.hpp"
 #include "isa/isa.hpp"
+#include "tests/support/avionics_1819.hpp"
 #include "tests/support/sharp_process.hpp"
 
 namespace as = sharp::assembler;
@@ -65,7 +66,7 @@ void check_round_trip(const image::Image& original) {
 TEST_CASE("round trip: the avionics-1819 listings, assembled as one program") {
   const auto files = sources_in(sharp::test::source_path("avionics-1819"));
   REQUIRE_FALSE(files.empty());
-  check_round_trip(as::assemble(files).image);
+  check_round_trip(as::assemble(files, sharp::test::avionics_1819_options()).image);
 }
 
 TEST_CASE("round trip: each of the tests' own listings") {
@@ -106,7 +107,8 @@ TEST_CASE("round trip: random words of every kind, labels and routines") {
 
 TEST_CASE("a word as a statement, named by the image's symbols") {
   const auto a = as::assemble({sharp::test::source_path("avionics-1819/constants.s"),
-                               sharp::test::source_path("avionics-1819/latint.s")});
+                               sharp::test::source_path("avionics-1819/latint.s")},
+                              sharp::test::avionics_1819_options());
   const auto text = [&](std::uint32_t address) {
     return as::statement_text(a.image.words.at(address), address, &a.image, kMachine);
   };

@@ -8,6 +8,7 @@
 
 #include "asm/assembler.hpp"
 #include "asm/listing.hpp"
+#include "tests/support/avionics_1819.hpp"
 #include "tests/support/sharp_process.hpp"
 
 namespace as = sharp::assembler;
@@ -16,7 +17,8 @@ namespace {
 
 as::Assembly assemble_latint() {
   return as::assemble({sharp::test::source_path("avionics-1819/constants.s"),
-                       sharp::test::source_path("avionics-1819/latint.s")});
+                       sharp::test::source_path("avionics-1819/latint.s")},
+                      sharp::test::avionics_1819_options());
 }
 
 std::string collapse_blanks(const std::string& s) {

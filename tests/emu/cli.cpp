@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/avionics_1819.hpp"
 #include "tests/support/sharp_process.hpp"
 
 namespace fs = std::filesystem;
@@ -20,8 +21,9 @@ namespace {
 class Workdir : public Scratch {
  public:
   Workdir() : Scratch("emu-cli") {
-    const Run r = sharp(fmt::format("asm '{}' '{}' -o '{}'", source_path("avionics-1819/constants.s").string(),
-                                    source_path("avionics-1819/latint.s").string(), image().string()));
+    const Run r = sharp(fmt::format("asm '{}' '{}' {} -o '{}'", source_path("avionics-1819/constants.s").string(),
+                                    source_path("avionics-1819/latint.s").string(),
+                                    sharp::test::stl_include_argument(*this), image().string()));
     REQUIRE(r.exit_code == 0);
   }
   fs::path image() const { return path("latint.img"); }

@@ -9,6 +9,7 @@
 #include "asm/assembler.hpp"
 #include "emu/machine.hpp"
 #include "tests/emu/programs.hpp"
+#include "tests/support/avionics_1819.hpp"
 
 using namespace sharp;
 using emu::Machine;
@@ -49,7 +50,7 @@ Outputs fortran(const Inputs& in, bool listing) {
 
 image::Image assembled_latint() {
   const std::filesystem::path dir = std::filesystem::path(SHARP_SOURCE_DIR) / "avionics-1819";
-  return assembler::assemble({dir / "constants.s", dir / "latint.s"}).image;
+  return assembler::assemble({dir / "constants.s", dir / "latint.s"}, test::avionics_1819_options()).image;
 }
 
 Outputs call_latint(Machine& m, const Inputs& in) {

@@ -40,14 +40,14 @@ bool fits_the_machine(const Latint& in) {
          std::abs(ial) <= sharp::word::kWordMax;
 }
 
-void set(af::StlCommon& stl, int cell, std::int32_t v) {
+void set(sharp::stl::StlCommon& stl, int cell, std::int32_t v) {
   stl[static_cast<std::size_t>(cell) - 1] = *Word::from_int(v);
 }
-std::int32_t get(const af::StlCommon& stl, int cell) { return stl[static_cast<std::size_t>(cell) - 1].value(); }
+std::int32_t get(const sharp::stl::StlCommon& stl, int cell) { return stl[static_cast<std::size_t>(cell) - 1].value(); }
 
-af::StlCommon load(const Latint& in) {
-  namespace cell = af::latint_cells;
-  af::StlCommon stl{};
+sharp::stl::StlCommon load(const Latint& in) {
+  namespace cell = sharp::stl;
+  sharp::stl::StlCommon stl{};
   set(stl, cell::IAL.number, in.IAL);
   set(stl, cell::IDZG5.number, in.IDZG5);
   set(stl, cell::ILATD2.number, in.ILATD2);
@@ -57,8 +57,8 @@ af::StlCommon load(const Latint& in) {
   return stl;
 }
 
-Latint unload(const af::StlCommon& stl) {
-  namespace cell = af::latint_cells;
+Latint unload(const sharp::stl::StlCommon& stl) {
+  namespace cell = sharp::stl;
   return {get(stl, cell::IAL.number),    get(stl, cell::IDZG5.number),  get(stl, cell::ILATD2.number),
           get(stl, cell::IHRNAV.number), get(stl, cell::IPHCOM.number), get(stl, cell::IZG5.number)};
 }
@@ -76,7 +76,7 @@ bool same(const Latint& a, const Latint& b) {
 
 template <class P>
 Latint run_newfi(const Latint& in) {
-  af::StlCommon stl = load(in);
+  sharp::stl::StlCommon stl = load(in);
   af::latint<P>(stl);
   return unload(stl);
 }
@@ -170,7 +170,7 @@ TEST_CASE("LATINT beyond the word: the NEWFI records what the FORTRAN does not s
 }
 
 TEST_CASE("LATINT's cells, ranges and operation counts") {
-  namespace cell = af::latint_cells;
+  namespace cell = sharp::stl;
   CHECK(cell::IPHCOM.number == 220);
   CHECK(cell::IZG5.number == 651);
   CHECK(cell::IDZG5.number == 534);

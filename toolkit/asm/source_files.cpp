@@ -69,7 +69,9 @@ class Reader {
     read_file(path, operand_at);
   }
 
-  // Next to the including file first, then in the include directories; the first that exists.
+  // Next to the including file first, then in the include directories, then a memory file named
+  // as written (a generated include, such as the STL common's, that no folder holds); the first
+  // that exists.
   std::filesystem::path resolve(const std::string& name, const std::filesystem::path& from) const {
     const std::filesystem::path nearby = (from.parent_path() / name).lexically_normal();
     if (exists(nearby)) return nearby;
@@ -77,6 +79,8 @@ class Reader {
       const std::filesystem::path candidate = (dir / name).lexically_normal();
       if (exists(candidate)) return candidate;
     }
+    const std::filesystem::path as_written = std::filesystem::path(name).lexically_normal();
+    if (options_.memory_files && options_.memory_files->contains(as_written)) return as_written;
     return nearby;
   }
 

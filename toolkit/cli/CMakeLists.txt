@@ -7,3 +7,5 @@ target_link_libraries(sharp PRIVATE sharp_emu)
 target_sources(sharp PRIVATE trim.cpp)
 target_link_libraries(sharp PRIVATE sharp_aircraft)
 target_link_libraries(sharp PRIVATE sharp_avionics_fixed)  # `sharp demo`: LATINT in NEWFI form
+target_sources(sharp PRIVATE stl.cpp)
+target_link_libraries(sharp PRIVATE sharp_stl)

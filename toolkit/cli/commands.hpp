@@ -10,5 +10,6 @@ void add_isa_command(CLI::App& app);
 void add_emu_command(CLI::App& app);
 void add_debug_command(CLI::App& app);
 void add_trim_command(CLI::App& app);  // the C-8A's TRIM
+void add_stl_command(CLI::App& app);   // the STL common table (docs/stl.md)
 
 }  // namespace sharp::cli

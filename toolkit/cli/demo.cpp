@@ -56,15 +56,15 @@ std::string counts_and_degrees(const fixed::Variable<avionics_fixed::RollAngle>&
 }
 
 void print_latint() {
-  namespace cell = avionics_fixed::latint_cells;
+  namespace cell = stl;
   std::puts("\nLATINT (Fig. 2.3) in NEWFI form, recording policy; angles are deg x 360 (Appendix B)");
-  avionics_fixed::StlCommon stl{};
-  auto IAL = fixed::bind<fixed::untraced>(cell::IAL, stl);
-  auto IDZG5 = fixed::bind<fixed::untraced>(cell::IDZG5, stl);
-  auto IPHCOM = fixed::bind<fixed::untraced>(cell::IPHCOM, stl);
-  auto IZG5 = fixed::bind<fixed::untraced>(cell::IZG5, stl);
-  auto ILATD2 = fixed::bind<fixed::untraced>(cell::ILATD2, stl);
-  auto IHRNAV = fixed::bind<fixed::untraced>(cell::IHRNAV, stl);
+  stl::StlCommon block{};
+  auto IAL = fixed::bind<fixed::untraced>(cell::IAL, block);
+  auto IDZG5 = fixed::bind<fixed::untraced>(cell::IDZG5, block);
+  auto IPHCOM = fixed::bind<fixed::untraced>(cell::IPHCOM, block);
+  auto IZG5 = fixed::bind<fixed::untraced>(cell::IZG5, block);
+  auto ILATD2 = fixed::bind<fixed::untraced>(cell::ILATD2, block);
+  auto IHRNAV = fixed::bind<fixed::untraced>(cell::IHRNAV, block);
 
   fixed::Context trace;
   const fixed::Scope scope(trace);
@@ -79,7 +79,7 @@ void print_latint() {
                counts_and_degrees(IPHCOM), IZG5.word().value(), ILATD2.word().value(), IHRNAV.word().value(),
                IAL.word().value());
     trace.set_frame(i + 1);
-    avionics_fixed::latint<fixed::recording>(stl);
+    avionics_fixed::latint<fixed::recording>(block);
     fmt::print("  out: IPHCOM {}  IAL {}  IDZG5 {}\n", counts_and_degrees(IPHCOM), counts_and_degrees(IAL),
                IDZG5.word().value());
   }

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   sharp::cli::add_emu_command(app);
   sharp::cli::add_debug_command(app);
   sharp::cli::add_trim_command(app);
+  sharp::cli::add_stl_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -23,6 +23,10 @@ concept Unit = requires {
 
 SHARP_FIXED_UNIT(one, "1");              // dimensionless: gains, ratios
 SHARP_FIXED_UNIT(discrete, "discrete");  // flags and mode words
+// A word whose physical meaning the sources do not give (most of the STL common directory of
+// Appendix B-3 lists cells without scale factors): read as plain counts, scale 1, until a routine
+// fixes it. A unit of its own, so such a cell cannot be mixed with a quantity by accident.
+SHARP_FIXED_UNIT(counts, "counts");
 SHARP_FIXED_UNIT(deg, "deg");
 SHARP_FIXED_UNIT(rad, "rad");
 SHARP_FIXED_UNIT(ft, "ft");

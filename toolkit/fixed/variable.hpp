@@ -4,7 +4,8 @@
 // Reading a Variable is a load from memory, assigning to it a store; for instrumented policies the
 // reads and writes feed the variable's range, and a store gives its name to the overflow records of
 // the value stored. This is how a NEWFI routine reads like its FORTRAN: the EQUIVALENCE of Fig. 2.3
-// becomes bind() calls, and the statements are unchanged.
+// becomes bind() calls, and the statements are unchanged. A CellArray is a named array of cells;
+// bind_array() gives its elements as Variables, indexed from 1 as FORTRAN does.
 
 #include <span>
 #include <string_view>
@@ -30,6 +31,19 @@ struct Cell : CellInfo {
   using quantity = Q;
   constexpr Cell(std::string_view name_, int number_)
       : CellInfo{name_, number_, Q::unit::symbol, Q::scale::num, Q::scale::den} {}
+};
+
+// The descriptor of an array of N variables holding Q, IDZG(14) of the STL common: the cell number
+// is that of the first element. Its elements share the one descriptor (and so one range in a trace).
+template <class Q, std::size_t N>
+  requires is_scaled<Q>::value && (N > 0)
+struct CellArray : CellInfo {
+  using quantity = Q;
+  static constexpr std::size_t size = N;
+  constexpr CellArray(std::string_view name_, int first_)
+      : CellInfo{name_, first_, Q::unit::symbol, Q::scale::num, Q::scale::den} {}
+  constexpr int first() const { return number; }
+  constexpr int last() const { return number + static_cast<int>(N) - 1; }
 };
 
 // A common block: FORTRAN's IA(1..n) as machine words.
@@ -72,6 +86,11 @@ class Variable {
   double uscal() const { return detail::word_to_physical(*storage_, T::scale::num, T::scale::den); }
 
  private:
+  template <class, std::size_t>
+  friend class ArrayVariable;
+  // An element of an array, known by the array's descriptor (the array checked the quantity).
+  Variable(const CellInfo& array, word::Word& element) : cell_(&array), storage_(&element) {}
+
   void store(const T& value) {
     if constexpr (policy::instrumented) detail::charge_store(detail::Ops::origin(value), value.word());
     *storage_ = value.word();
@@ -89,6 +108,13 @@ namespace detail {
 [[noreturn]] inline void cell_outside(const CellInfo& cell, std::size_t size) {
   throw Error(fmt::format("{} is cell {}, outside the {}-word common block", cell.name, cell.number, size));
 }
+[[noreturn]] inline void array_outside(const CellInfo& array, std::size_t count, std::size_t size) {
+  throw Error(fmt::format("{}({}) is cells {}..{}, outside the {}-word common block", array.name, count, array.number,
+                          static_cast<std::size_t>(array.number) + count - 1, size));
+}
+[[noreturn]] inline void index_outside(const CellInfo& array, std::size_t count, int index) {
+  throw Error(fmt::format("{}({}) is outside the array {}(1..{})", array.name, index, array.name, count));
+}
 }  // namespace detail
 
 // The variable of `cell` in `block` (cells are numbered from 1, as FORTRAN indexes IA), with the
@@ -97,6 +123,34 @@ template <class P, class Q>
 Variable<typename Q::template with_policy<P>> bind(const Cell<Q>& cell, CellBlock block) {
   if (cell.number < 1 || static_cast<std::size_t>(cell.number) > block.size()) detail::cell_outside(cell, block.size());
   return {cell, block[static_cast<std::size_t>(cell.number) - 1]};
+}
+
+// An array bound to its block: element k (1-based, as FORTRAN indexes it) is a Variable.
+template <class T, std::size_t N>
+class ArrayVariable {
+ public:
+  template <class Q>
+    requires same_quantity<Q, T>
+  ArrayVariable(const CellArray<Q, N>& array, std::span<word::Word, N> words) : array_(&array), words_(words) {}
+
+  // IDZG(5) is array(5); an index outside 1..N is a sharp::Error naming the array.
+  Variable<T> operator()(int index) const {
+    if (index < 1 || static_cast<std::size_t>(index) > N) detail::index_outside(*array_, N, index);
+    return Variable<T>(*array_, words_[static_cast<std::size_t>(index) - 1]);
+  }
+  static constexpr std::size_t size() { return N; }
+  const CellInfo& cell() const { return *array_; }
+
+ private:
+  const CellInfo* array_;
+  std::span<word::Word, N> words_;
+};
+
+template <class P, class Q, std::size_t N>
+ArrayVariable<typename Q::template with_policy<P>, N> bind_array(const CellArray<Q, N>& array, CellBlock block) {
+  if (array.first() < 1 || static_cast<std::size_t>(array.last()) > block.size())
+    detail::array_outside(array, N, block.size());
+  return {array, block.subspan(static_cast<std::size_t>(array.first()) - 1).template first<N>()};
 }
 
 }  // namespace sharp::fixed
