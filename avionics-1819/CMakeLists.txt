@@ -21,3 +21,18 @@ add_custom_command(
   COMMENT "Assembling the 1819A listings"
   VERBATIM)
 add_custom_target(avionics_1819 ALL DEPENDS ${avionics_1819_image} ${avionics_1819_listing})
+
+# sharp_avionics_1819: the same listings, in the same order, embedded as text (sources.hpp), so the
+# harness and the tests assemble them in memory with the generated include.
+set(avionics_1819_embedded ${CMAKE_CURRENT_BINARY_DIR}/sources.cpp)
+list(JOIN avionics_1819_sources "|" avionics_1819_source_list)
+add_custom_command(
+  OUTPUT ${avionics_1819_embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${avionics_1819_embedded} -DSOURCES=${avionics_1819_source_list}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS ${avionics_1819_sources} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding the 1819A listings"
+  VERBATIM)
+add_library(sharp_avionics_1819 ${avionics_1819_embedded})
+target_include_directories(sharp_avionics_1819 PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sharp_avionics_1819 PUBLIC sharp_harness PRIVATE sharp_options)

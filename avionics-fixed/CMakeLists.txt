@@ -5,6 +5,13 @@ add_library(sharp_stl stl.cpp)
 target_include_directories(sharp_stl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_stl PUBLIC sharp_common sharp_fixed PRIVATE sharp_options)
 
-add_library(sharp_avionics_fixed latint.cpp)
+add_library(sharp_avionics_fixed latint.cpp limit.cpp integ.cpp clock.cpp engage.cpp input.cpp pitch.cpp roll.cpp)
 target_include_directories(sharp_avionics_fixed PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed sharp_stl PRIVATE sharp_options)
+
+# sharp_program: the STOLAND program of routines registered once in three forms (program.hpp).
+add_library(sharp_program program.cpp)
+target_include_directories(sharp_program PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sharp_program
+  PUBLIC sharp_harness sharp_stl sharp_avionics_fixed sharp_avionics_float sharp_avionics_1819
+  PRIVATE sharp_options)

@@ -1,1 +1,14 @@
-# Populated by the issues that build this part (see docs/architecture.md).
+# sharp_avionics_float: the float (NEWFL) forms of the avionics routines, in physical units
+# (docs/routines.md). Headers are included as "avionics-float/<name>.hpp" from the repository root.
+add_library(sharp_avionics_float
+  clock.cpp
+  engage.cpp
+  hold.cpp
+  input.cpp
+  integ.cpp
+  latint.cpp
+  limit.cpp
+  pitch.cpp
+  roll.cpp)
+target_include_directories(sharp_avionics_float PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sharp_avionics_float PUBLIC sharp_harness sharp_stl PRIVATE sharp_options)

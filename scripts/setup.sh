@@ -13,6 +13,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev libcli11-dev catch2 libfmt-dev nlohmann-json3-dev
   libbenchmark-dev
+  libtomlplusplus-dev      # scenario files (toolkit/harness)
   chromium-headless-shell  # tests/report: the HTML report is checked in a real browser
 )
 
@@ -38,7 +39,7 @@ install_missing
 case "$mode" in
   run)
     build release
-    ./build/release/toolkit/cli/sharp demo
+    ./build/release/toolkit/cli/sharp compare examples/attitude-hold.toml --out build/report
     ;;
   test)
     build release

@@ -4,6 +4,14 @@
 
 namespace sharp::cli {
 
+// Thrown by a command that ran but whose result calls for a non-zero exit (a failed comparison).
+struct ExitStatus {
+  int status;
+};
+
+void add_compare_command(CLI::App& app);  // compare (docs/harness.md)
+void add_equiv_commands(CLI::App& app);   // equiv, audit
+
 void add_demo_command(CLI::App& app);
 void add_asm_commands(CLI::App& app);  // asm, disasm
 void add_isa_command(CLI::App& app);

@@ -16,10 +16,14 @@ int main(int argc, char** argv) {
   sharp::cli::add_debug_command(app);
   sharp::cli::add_trim_command(app);
   sharp::cli::add_stl_command(app);
+  sharp::cli::add_compare_command(app);
+  sharp::cli::add_equiv_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const sharp::cli::ExitStatus& e) {
+    return e.status;
   } catch (const sharp::Error& e) {
     std::cerr << "sharp: error: " << e.what() << '\n';
     return 1;

@@ -1,0 +1,83 @@
+#include "fixtures.hpp"
+
+#include <ratio>
+
+#include "avionics-fixed/program.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "common/common_block.hpp"
+#include "fixed/fixed.hpp"
+
+namespace sharp::harness::fixtures {
+
+namespace {
+
+using MisscaledAttitude = fixed::Scaled<std::ratio<46080>, fixed::unit::deg>;
+constexpr int kMonitorCell = 1400;  // the block's last cell, free in the STL table
+inline constexpr fixed::Cell<MisscaledAttitude> IMISCL{"IMISCL", kMonitorCell};
+inline constexpr fixed::Routine kPitmis{"PITMIS"};
+
+template <fixed::policy P>
+void pitmis(fixed::CellBlock stl) {
+  const fixed::RoutineScope<P> routine{kPitmis};
+  auto theta = fixed::bind<P>(stl::ITHETA, stl);
+  auto monitor = fixed::bind<P>(IMISCL, stl);
+  monitor = fixed::rescale<std::ratio<46080>>(theta);  // seven doublings: overflows beyond 2.84 deg
+}
+template void pitmis<fixed::untraced>(fixed::CellBlock);
+template void pitmis<fixed::recording>(fixed::CellBlock);
+template void pitmis<fixed::trapping>(fixed::CellBlock);
+
+void pitmis_float(FloatBlock c) { at(c, IMISCL) = at(c, stl::ITHETA); }
+
+const common::CommonBlock& misscaled_block() {
+  static const common::CommonBlock block = [] {
+    const common::CommonBlock& stl = stl::table();
+    std::vector<common::CellSpec> specs(stl.cells().begin(), stl.cells().end());
+    specs.insert(specs.end(), stl.aliases().begin(), stl.aliases().end());
+    common::CellSpec monitor;
+    monitor.name = IMISCL.name;
+    monitor.cell = kMonitorCell;
+    monitor.scale_num = 46080;
+    monitor.unit = "deg";
+    monitor.description = "pitch attitude at a scale too fine for it (test fixture)";
+    monitor.info = &IMISCL;
+    specs.push_back(monitor);
+    return common::CommonBlock("STL-MISSCALED", stl.size(), std::move(specs), stl.plan());
+  }();
+  return block;
+}
+
+}  // namespace
+
+const Program& misscaled_program() {
+  static const Program p = [] {
+    Program program = stoland::program();
+    program.name = "STOLAND with PITMIS";
+    program.block = &misscaled_block();
+    RoutineSpec r;
+    r.name = "PITMIS";
+    r.description = "pitch attitude monitor, mis-scaled";
+    r.inputs = {cells(stl::ITHETA, -10, 10)};
+    r.outputs = {cells(IMISCL)};
+    r.floating = &pitmis_float;
+    r.fixed = SHARP_FIXED_FORM(pitmis);
+    r.fixed_source = "tests/harness/fixtures.cpp";
+    program.routines.push_back(r);
+    program.frame.push_back("PITMIS");
+    program.executive = {};
+    return program;
+  }();
+  return p;
+}
+
+const Program& undeclared_output_program() {
+  static const Program p = [] {
+    Program program = stoland::program();
+    for (RoutineSpec& r : program.routines)
+      if (r.name == "LATINT") r.outputs.clear();
+    return program;
+  }();
+  return p;
+}
+
+}  // namespace sharp::harness::fixtures

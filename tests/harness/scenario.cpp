@@ -1,0 +1,128 @@
+// The scenario format: what it reads, and that every fault names file:line:column.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "harness/scenario.hpp"
+#include "support/error.hpp"
+
+using namespace sharp;
+using namespace sharp::harness;
+
+namespace {
+
+constexpr const char* kMinimal = R"(
+[trim]
+veq_kt = 72.15
+height_ft = 600
+gamma_deg = -6.0
+flaps_deg = 40
+)";
+
+// The message of the SourceError a text raises, with its position.
+std::string fault(const std::string& text) {
+  try {
+    parse_scenario(text, "s.toml");
+  } catch (const SourceError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("a minimal scenario takes the defaults", "[scenario]") {
+  const Scenario s = parse_scenario(kMinimal, "approach.toml");
+  CHECK(s.name == "approach");
+  CHECK(s.duration_s == 10);
+  CHECK(s.ic_frames == 20);
+  CHECK(s.mode == CompareMode::independent);
+  CHECK(s.tracing == Tracing::record);
+  CHECK(s.trim.veq_kt == 72.15);
+  CHECK(s.trim.gamma_deg == -6.0);
+  REQUIRE(s.configs.size() == 3);
+  CHECK(s.configs[0].name == "float");
+  CHECK(s.configs[1].default_form == Form::fixed);
+  CHECK(s.configs[2].name == "1819");
+  CHECK(s.interface.delay_in_frames == 0);
+  CHECK_FALSE(s.environment.turbulence);
+}
+
+TEST_CASE("a full scenario is read as written", "[scenario]") {
+  const Scenario s = parse_scenario(std::string(kMinimal) + R"toml(
+[environment]
+turbulence = "moderate"
+wind_kt = 15
+
+[interface]
+delay_in_frames = 1
+delay_out_frames = 2
+
+[stl]
+IDS07 = -1
+"IZG(5)" = 0.5
+
+[[event]]
+time_s = 5
+set = { ITHTCM = 2.0 }
+
+[[event]]
+time_s = 1
+set = { IPHCOM = 10.0, IDS06 = -1 }
+
+[configs]
+fixed = "fixed"
+mixed = { default = "fixed", LATINT = "1819", INTEGC = "float" }
+
+[tolerance]
+lsb = 2
+cells = { IDELCS = 8 }
+trajectory = { theta = 0.05 }
+)toml",
+                                    "full.toml");
+  CHECK(s.environment.turbulence == aircraft::environment::TurbulenceSeverity::moderate);
+  CHECK(s.environment.wind_kt == 15);
+  CHECK(s.interface.delay_in_frames == 1);
+  CHECK(s.interface.delay_out_frames == 2);
+  REQUIRE(s.cells.size() == 2);
+  CHECK(s.cells[1].cell == "IZG(5)");
+  CHECK(s.cells[1].pos.line == 18);
+  REQUIRE(s.events.size() == 2);
+  CHECK(s.events[0].time_s == 1);  // in time order
+  CHECK(s.events[0].set.size() == 2);
+  REQUIRE(s.configs.size() == 2);
+  CHECK(s.configs[1].form_of("LATINT") == Form::emulated);
+  CHECK(s.configs[1].form_of("INTEGC") == Form::floating);
+  CHECK(s.configs[1].form_of("INPUT") == Form::fixed);
+  CHECK(s.tolerances.lsb == 2);
+  CHECK(s.tolerances.cells.at("IDELCS") == 8);
+  CHECK(s.tolerances.trajectory.at("theta") == 0.05);
+}
+
+TEST_CASE("scenario faults name the file, line and column", "[scenario]") {
+  CHECK(fault("duration_s = = 3") .rfind("s.toml:1:", 0) == 0);
+  CHECK(fault(std::string("speed = 3\n") + kMinimal).find("s.toml:1:1: unknown key 'speed' in the scenario") !=
+        std::string::npos);
+  CHECK(fault(std::string("duration_s = \"long\"\n") + kMinimal).find("s.toml:1:14: 'duration_s' must be a number") !=
+        std::string::npos);
+  CHECK(fault(std::string("duration_s = -1\n") + kMinimal).find("duration_s must be positive") != std::string::npos);
+  CHECK(fault(std::string("mode = \"sideways\"\n") + kMinimal).find("mode is independent, lockstep or both") !=
+        std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[configs]\nx = \"2000\"\n").find("s.toml:8:5: unknown form '2000'") !=
+        std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[interface]\ndelay_in_frames = -1\n").find("at least 0") != std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[[event]]\nset = { IDS07 = -1 }\n").find("an event needs time_s") !=
+        std::string::npos);
+  CHECK(fault(std::string("flying = \"nobody\"\n") + kMinimal).find("flying names no configuration") !=
+        std::string::npos);
+  CHECK(fault("duration_s = 3\n").find("s.toml:1:1: a scenario needs a [trim] table") != std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[environment]\nturbulence = \"gale\"\n").find("turbulence is none, light") !=
+        std::string::npos);
+}
+
+TEST_CASE("forms are spelled float, fixed and 1819", "[scenario]") {
+  CHECK(parse_form("float") == Form::floating);
+  CHECK(parse_form("1819") == Form::emulated);
+  CHECK(form_name(Form::fixed) == "fixed");
+  CHECK_THROWS_WITH(parse_form("asm"), Catch::Contains("the forms are float, fixed and 1819"));
+}

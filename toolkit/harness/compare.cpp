@@ -1,0 +1,326 @@
+#include "harness/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include <fmt/format.h>
+
+#include "common/common_block.hpp"
+#include "harness/cells.hpp"
+
+namespace sharp::harness {
+
+namespace {
+
+using nlohmann::json;
+
+json number_or_null(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+bool uses_float(const Avionics& a) { return a.uses(Form::floating); }
+
+// What two histories of one quantity differ by.
+struct Difference {
+  double max_abs = 0, rms = 0;
+  std::size_t max_frame = 0;
+  std::optional<std::size_t> first_beyond;
+};
+
+template <class At>
+Difference difference(std::size_t frames, double tolerance, At diff_at) {
+  Difference d;
+  double sum = 0;
+  for (std::size_t k = 0; k < frames; ++k) {
+    const double e = diff_at(k);
+    const double m = std::fabs(e);
+    if (m > d.max_abs) {
+      d.max_abs = m;
+      d.max_frame = k;
+    }
+    sum += e * e;
+    if (!d.first_beyond && m > tolerance) d.first_beyond = k;
+  }
+  d.rms = frames ? std::sqrt(sum / static_cast<double>(frames)) : 0;
+  return d;
+}
+
+std::optional<double> time_of(const RunResult& r, std::optional<std::size_t> frame) {
+  if (!frame) return std::nullopt;
+  return static_cast<double>(*frame) * r.frame_s;
+}
+
+// The documented exception that explains a difference of `cell` at `frame`, if one does.
+const Exception* explaining(const RunResult& r, const ConfigRun& a, std::size_t frame, int cell) {
+  const common::CommonBlock& block = *r.program->block;
+  std::vector<word::Word> after(block.size());
+  const std::size_t n = r.cells.size();
+  for (std::size_t i = 0; i < n; ++i)
+    after[static_cast<std::size_t>(r.cells[i]) - 1] = word::Word::from_bits(a.bits[frame * n + i]);
+  for (const RoutineSpec& routine : r.program->routines)
+    for (const Exception& e : routine.exceptions)
+      if (find_cell(block, e.cell) == cell && e.applies && e.applies(after)) return &e;
+  return nullptr;
+}
+
+json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
+  const ConfigRun& a = r.compared_cells()[ia];
+  const ConfigRun& b = r.compared_cells()[ib];
+  const bool exact = !uses_float(*a.avionics) && !uses_float(*b.avionics);
+  const std::size_t frames = std::min(a.frames, b.frames);
+  const std::size_t n = r.cells.size();
+  const common::CommonBlock& block = *r.program->block;
+  const Tolerances& tol = r.scenario->tolerances;
+  json out = json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    const common::CellSpec* spec = block.covering(r.cells[i]);
+    const double lsb = spec ? spec->lsb() : 1.0;
+    const auto named = tol.cells.find(r.cell_names[i]);
+    const Tolerance* declared = r.program->tolerance(r.cells[i]);
+    const double tol_lsb = exact                       ? 0.0
+                           : named != tol.cells.end() ? named->second
+                           : declared                 ? std::max(declared->lsb, tol.lsb)
+                                                      : tol.lsb;
+    Difference d = difference(frames, tol_lsb * lsb, [&](std::size_t k) { return a.at(k, i, n) - b.at(k, i, n); });
+    if (exact && !d.first_beyond) {  // the same value in another pattern (-0 and +0) is a divergence too
+      for (std::size_t k = 0; k < frames && !d.first_beyond; ++k)
+        if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
+    }
+    const Exception* why = d.first_beyond ? explaining(r, a, *d.first_beyond, r.cells[i]) : nullptr;
+    const bool pass = !d.first_beyond || why;
+    if (!pass)
+      failures.push_back(fmt::format("{} differs between {} and {} by {:.6g} {} ({:.3g} LSB) at {:.2f} s",
+                                     r.cell_names[i], a.name, b.name, d.max_abs, spec ? spec->unit : "",
+                                     d.max_abs / lsb, static_cast<double>(d.max_frame) * r.frame_s));
+    out.push_back({{"a", a.name},
+                   {"b", b.name},
+                   {"kind", "cell"},
+                   {"name", r.cell_names[i]},
+                   {"cell", r.cells[i]},
+                   {"unit", spec ? std::string(spec->unit) : std::string("counts")},
+                   {"lsb", lsb},
+                   {"max_abs", d.max_abs},
+                   {"max_lsb", d.max_abs / lsb},
+                   {"rms", d.rms},
+                   {"rms_lsb", d.rms / lsb},
+                   {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
+                   {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
+                   {"tolerance_lsb", tol_lsb},
+                   {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(declared->why)) : json(nullptr)},
+                   {"pass", pass},
+                   {"exception", why ? json(std::string(why->why)) : json(nullptr)}});
+  }
+  return out;
+}
+
+json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
+  const ConfigRun& a = r.configs[ia];
+  const ConfigRun& b = r.configs[ib];
+  const bool exact = !uses_float(*a.avionics) && !uses_float(*b.avionics);
+  const std::size_t frames = std::min(a.frames, b.frames);
+  const std::size_t n = kTrajectory.size();
+  json out = json::array();
+  for (std::size_t v = 0; v < n; ++v) {
+    const TrajectoryVariable& var = kTrajectory[v];
+    const auto named = r.scenario->tolerances.trajectory.find(var.name);
+    const double tol = exact ? 0.0 : (named != r.scenario->tolerances.trajectory.end() ? named->second : var.tolerance);
+    const Difference d = difference(frames, tol, [&](std::size_t k) {
+      return a.trajectory[k * n + v] - b.trajectory[k * n + v];
+    });
+    const bool pass = !d.first_beyond;
+    if (!pass)
+      failures.push_back(fmt::format("trajectory {} differs between {} and {} by {:.4g} {} at {:.2f} s", var.name,
+                                     a.name, b.name, d.max_abs, var.unit, static_cast<double>(d.max_frame) * r.frame_s));
+    out.push_back({{"a", a.name},
+                   {"b", b.name},
+                   {"name", var.name},
+                   {"unit", var.unit},
+                   {"max_abs", d.max_abs},
+                   {"rms", d.rms},
+                   {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
+                   {"tolerance", tol},
+                   {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
+                   {"pass", pass}});
+  }
+  return out;
+}
+
+void add_overflows(const RunResult& r, const std::vector<ConfigRun>& set, std::string_view suffix, json& out,
+                   json& failures) {
+  const double ic = static_cast<double>(r.scenario->ic_frames);
+  for (const ConfigRun& run : set) {
+    const std::string config = run.name + std::string(suffix);
+    const ConfigRun& c = run;
+    using Key = std::tuple<std::string, std::string, std::string, std::string, std::string>;
+    struct Group {
+      std::uint64_t count = 0;
+      std::uint64_t first = 0;
+      std::string description;
+    };
+    std::map<Key, Group> groups;
+    for (const OverflowRecord& o : c.avionics->overflows()) {
+      Group& g = groups[{o.source, o.routine, o.cell, o.where, o.operation}];
+      if (g.count++ == 0 || o.frame < g.first) {
+        g.first = o.frame;
+        g.description = o.description;
+      }
+    }
+    for (const auto& [key, g] : groups) {
+      const auto& [source, routine, cell, where, operation] = key;
+      out.push_back({{"config", config},
+                     {"source", source},
+                     {"routine", routine},
+                     {"cell", cell},
+                     {"where", where},
+                     {"first_time_s", (static_cast<double>(g.first) - ic) * r.frame_s},
+                     {"count", g.count},
+                     {"operation", operation},
+                     {"description", g.description},
+                     {"explained", nullptr}});
+    }
+    if (const std::uint64_t n = c.avionics->overflow_count())
+      failures.push_back(fmt::format("{}: {} unexplained overflow{}", config, n, n == 1 ? "" : "s"));
+  }
+}
+
+json overflows(const RunResult& r, json& failures) {
+  json out = json::array();
+  add_overflows(r, r.configs, "", out, failures);
+  add_overflows(r, r.lockstep, " (lockstep)", out, failures);
+  return out;
+}
+
+json core(const RunResult& r, const EmulatedProgram& e) {
+  const std::uint32_t bank_words = e.machine.bank_words;
+  std::map<std::uint32_t, image::WordCounts> banks;
+  for (const auto& [address, w] : e.image.words) (void)w, banks[address / bank_words];
+  for (auto& [bank, counts] : banks) counts = e.image.count_words(bank * bank_words, bank * bank_words + bank_words - 1);
+  std::map<std::uint32_t, std::uint32_t> common_words;
+  for (const common::CellSpec& s : r.program->block->cells())
+    common_words[s.address / bank_words] += static_cast<std::uint32_t>(s.count);
+  json bank_list = json::array();
+  std::map<std::uint32_t, bool> all_banks;
+  for (const auto& [b, _] : banks) all_banks[b] = true;
+  for (const auto& [b, _] : common_words) all_banks[b] = true;
+  for (const auto& [b, _] : all_banks) {
+    const image::WordCounts c = banks.count(b) ? banks.at(b) : image::WordCounts{};
+    const std::uint32_t stl = common_words.count(b) ? common_words.at(b) : 0;
+    bank_list.push_back({{"bank", b},
+                         {"code", c.code},
+                         {"constant", c.constant},
+                         {"data", c.data},
+                         {"common", stl},
+                         {"used", c.total() + stl}});
+  }
+  json routines = json::array();
+  for (const image::Routine& rt : e.image.routines)
+    routines.push_back({{"name", rt.name},
+                        {"bank", rt.entry / bank_words},
+                        {"entry", fmt::format("{:06o}", rt.entry)},
+                        {"code", rt.code_words},
+                        {"constant", rt.constant_words},
+                        {"data", rt.data_words},
+                        {"words", rt.code_words + rt.constant_words + rt.data_words}});
+  return {{"bank_words", bank_words}, {"banks", bank_list}, {"routines", routines}};
+}
+
+json time_stats(const TimeStats& t) {
+  return {{"min_us", t.calls ? t.min_us : 0.0}, {"mean_us", t.mean_us()}, {"max_us", t.max_us}};
+}
+
+json cycles(const RunResult& r, json& failures) {
+  json configs = json::array();
+  for (const ConfigRun& c : r.configs) {
+    const Avionics& a = *c.avionics;
+    if (!a.has_times()) continue;
+    json frame = time_stats(a.frame_time());
+    // The frame counts the I.C. frames too; its time is from the start of operate (negative in I.C.).
+    frame["worst_frame"] = a.frame_time().worst_frame;
+    frame["worst_time_s"] = (static_cast<double>(a.frame_time().worst_frame) - r.scenario->ic_frames) * r.frame_s;
+    json routines = json::array();
+    for (const auto& [name, t] : a.routine_times()) {
+      json j = time_stats(t);
+      j["name"] = name;
+      j["calls"] = t.calls;
+      routines.push_back(j);
+    }
+    if (a.frame_time().max_us > emu::kFrameMicros)
+      failures.push_back(fmt::format("{}: a frame took {:.0f} us, beyond the {:.0f} us frame", c.name,
+                                     a.frame_time().max_us, emu::kFrameMicros));
+    configs.push_back({{"config", c.name}, {"measured", a.frame_time_measured()}, {"frame", frame}, {"routines", routines}});
+  }
+  return {{"frame_budget_us", emu::kFrameMicros}, {"configs", configs}};
+}
+
+json trajectories(const RunResult& r) {
+  std::size_t frames = 0;
+  for (const ConfigRun& c : r.configs) frames = std::max(frames, c.frames);
+  json time = json::array();
+  for (std::size_t k = 0; k < frames; ++k) time.push_back(static_cast<double>(k) * r.frame_s);
+  json variables = json::array();
+  const std::size_t n = kTrajectory.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    json series = json::object();
+    for (const ConfigRun& c : r.configs) {
+      json s = json::array();
+      for (std::size_t k = 0; k < c.frames; ++k) s.push_back(c.trajectory[k * n + v]);
+      series[c.name] = s;
+    }
+    variables.push_back({{"name", kTrajectory[v].name}, {"unit", kTrajectory[v].unit}, {"series", series}});
+  }
+  return {{"time_s", time}, {"variables", variables}};
+}
+
+json configs(const RunResult& r) {
+  json out = json::array();
+  for (const ConfigRun& c : r.configs) {
+    json forms = json::object();
+    for (std::size_t i = 0; i < r.program->frame.size(); ++i)
+      forms[std::string(r.program->frame[i])] = std::string(form_name(c.avionics->form(i)));
+    out.push_back({{"name", c.name}, {"forms", forms}, {"frames", c.frames}, {"stop", c.stop.empty() ? json(nullptr) : json(c.stop)}});
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json comparison_document(const RunResult& r) {
+  const Scenario& s = *r.scenario;
+  json failures = json::array();
+  json divergence = json::array();
+  json trajectory = json::array();
+  for (std::size_t i = 0; i < r.configs.size(); ++i)
+    for (std::size_t j = i + 1; j < r.configs.size(); ++j) {
+      for (json& d : cell_divergence(r, i, j, failures)) divergence.push_back(std::move(d));
+      for (json& d : trajectory_divergence(r, i, j, failures)) trajectory.push_back(std::move(d));
+    }
+  std::size_t frames = 0;
+  for (const ConfigRun& c : r.configs) frames = std::max(frames, c.frames);
+  const std::shared_ptr<const EmulatedProgram> emulated = r.emulated ? r.emulated : assemble(*r.program);
+  json doc = {
+      {"tool", "sharp"},
+      {"version", SHARP_VERSION},
+      {"scenario",
+       {{"name", s.name},
+        {"file", s.file.generic_string()},
+        {"mode", mode_name(s.mode)},
+        {"duration_s", s.duration_s},
+        {"frame_s", r.frame_s},
+        {"frames", frames},
+        {"ic_frames", s.ic_frames},
+        {"seed", s.seed},
+        {"description", s.description},
+        {"flying", s.mode != CompareMode::independent ? json(r.configs[r.flying].name) : json(nullptr)}}},
+      {"configs", configs(r)},
+      {"divergence", divergence},
+      {"trajectory_divergence", trajectory},
+      {"overflows", overflows(r, failures)},
+      {"core", core(r, *emulated)},
+      {"cycles", cycles(r, failures)},
+      {"trajectories", trajectories(r)},
+  };
+  doc["verdict"] = {{"pass", failures.empty()}, {"failures", failures}};
+  return doc;
+}
+
+}  // namespace sharp::harness

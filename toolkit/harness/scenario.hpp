@@ -1,0 +1,74 @@
+#pragma once
+// A closed-loop scenario (docs/scenarios.md): initial condition and trim, environment, interface,
+// STL cell values, timed events, the configurations to run, how to compare them and with what
+// tolerances. Read from TOML; every fault names file:line:column.
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aircraft/core/trim.hpp"
+#include "aircraft/environment/turbulence.hpp"
+#include "harness/avionics.hpp"
+#include "harness/util2.hpp"
+#include "support/error.hpp"
+
+namespace sharp::harness {
+
+// Independent: each configuration flies its own aircraft from the same trim and seeds. Lockstep:
+// one flies; the others receive the same inputs each frame and their outputs are compared. Both:
+// the cells are compared in lockstep (what the forms compute from the same inputs) and the
+// trajectories in independent flights (what each form does to the aircraft).
+enum class CompareMode : std::uint8_t { independent, lockstep, both };
+
+struct CellValue {
+  std::string cell;  // an STL cell name, or ARRAY(i)
+  double value = 0;  // physical units
+  SourcePos pos;     // where the scenario says it
+};
+
+struct Event {
+  double time_s = 0;
+  std::vector<CellValue> set;
+};
+
+struct Tolerances {
+  double lsb = 4.0;  // float against fixed or 1819A, per cell, unless `cells` says otherwise
+  std::map<std::string, double, std::less<>> cells;       // LSBs
+  std::map<std::string, double, std::less<>> trajectory;  // physical units, per variable
+};
+
+struct EnvironmentChoice {
+  std::optional<aircraft::environment::TurbulenceSeverity> turbulence;  // none by default
+  double wind_kt = 0;  // the STOLAND altitude-variable wind, its speed at 20 ft
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::filesystem::path file;
+  double duration_s = 10;
+  int ic_frames = 20;  // ICRN: frames in the I.C. mode before operate
+  std::uint64_t seed = 1975;
+  CompareMode mode = CompareMode::independent;
+  std::string flying;  // lockstep: the configuration that flies (default: the first)
+  Tracing tracing = Tracing::record;
+  aircraft::TrimRequest trim;
+  EnvironmentChoice environment;
+  InterfaceConfig interface;
+  std::vector<CellValue> cells;  // UDAT: set before the I.C. frames
+  std::vector<Event> events;     // in time order
+  std::vector<Configuration> configs;
+  Tolerances tolerances;
+};
+
+// sharp::SourceError at the offending key or value for syntax, unknown keys, wrong types and
+// impossible values; the configurations' routine names are checked when the run starts.
+Scenario load_scenario(const std::filesystem::path& file);
+Scenario parse_scenario(std::string_view text, const std::filesystem::path& name);
+
+std::string_view mode_name(CompareMode mode);
+
+}  // namespace sharp::harness

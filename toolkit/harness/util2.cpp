@@ -1,0 +1,137 @@
+#include "harness/util2.hpp"
+
+#include <array>
+#include <string_view>
+
+#include <fmt/format.h>
+
+#include "aircraft/units.hpp"
+#include "common/common_block.hpp"
+#include "support/error.hpp"
+
+namespace sharp::harness {
+
+namespace {
+
+using aircraft::kDegPerRad;
+using aircraft::kGravityFps2;
+
+// A signal's unit and the factor that takes it to another unit; the B-1 list gives the unit each
+// signal has "before scaling".
+struct UnitPair {
+  std::string_view from, to;
+  double factor;
+};
+constexpr std::array<UnitPair, 6> kConversions{{
+    {"ft/s^2", "g", 1.0 / kGravityFps2},
+    {"rad/s", "deg/s", kDegPerRad},
+    {"rad", "deg", kDegPerRad},
+    {"g", "ft/s^2", kGravityFps2},
+    {"deg/s", "rad/s", 1.0 / kDegPerRad},
+    {"deg", "rad", 1.0 / kDegPerRad},
+}};
+
+double conversion(std::string_view from, std::string_view to, std::string_view cell) {
+  if (from == to || to == "counts") return 1.0;
+  for (const UnitPair& p : kConversions)
+    if (p.from == from && p.to == to) return p.factor;
+  throw Error(fmt::format("UTIL2: cell {} is in {}, the signal in {}: no conversion", cell, to, from));
+}
+
+struct ChannelSpec {
+  std::string_view cell;
+  std::string_view unit;  // the signal's
+};
+
+// Appendix B-1, "Parameters Transferred from A/C Model (8400) to 1819A", in this order.
+constexpr std::array<ChannelSpec, 21> kInputs{{
+    {"IACCXB", "ft/s^2"}, {"IACCYB", "ft/s^2"}, {"IACCZB", "ft/s^2"}, {"ITHETA", "deg"},
+    {"IPSI", "deg"},      {"IPHI", "deg"},      {"IDLFLP", "deg"},    {"ITHRTE", "deg/s"},
+    {"ITHDOT", "rad/s"},  {"IPHDOT", "rad/s"},  {"IPSDOT", "rad/s"},  {"IPSIA", "deg"},
+    {"IZCG", "ft"},       {"IYCG", "ft"},       {"IHCG", "ft"},       {"IXCG", "ft"},
+    {"IRNALT", "ft"},     {"IDS45", "discrete"}, {"IDS23", "discrete"}, {"IDS411", "discrete"},
+    {"IMODE", "discrete"},
+}};
+
+// "Parameters Transferred from 1819A to A/C Model (8400)".
+constexpr std::array<ChannelSpec, 4> kOutputs{{
+    {"IDELCS", "deg"}, {"IDLACS", "deg"}, {"IDLRCS", "deg"}, {"IDLTQC", "deg/s"},
+}};
+
+// A true discrete is -1, as the report's buttons are (section 4.2).
+double discrete(bool on) { return on ? -1.0 : 0.0; }
+
+template <std::size_t N>
+std::vector<Util2::Channel> resolve(const common::CommonBlock& block, const std::array<ChannelSpec, N>& specs,
+                                    bool to_cell) {
+  std::vector<Util2::Channel> out;
+  for (const ChannelSpec& s : specs) {
+    const common::CellSpec* spec = block.find(s.cell);
+    if (!spec) throw Error(fmt::format("UTIL2: the common block {} has no cell {}", block.name(), s.cell));
+    const double f = to_cell ? conversion(s.unit, spec->unit, s.cell) : conversion(spec->unit, s.unit, s.cell);
+    out.push_back({std::string(s.cell), spec->cell, f});
+  }
+  return out;
+}
+
+}  // namespace
+
+Util2::Util2(const common::CommonBlock& block, InterfaceConfig config)
+    : config_(config), inputs_(resolve(block, kInputs, true)), outputs_(resolve(block, kOutputs, false)) {
+  if (config_.delay_in_frames < 0 || config_.delay_out_frames < 0)
+    throw Error("UTIL2: a transmission delay is a whole number of frames, 0 or more");
+}
+
+std::vector<double> Util2::sample(const InterfaceSignals& s) const {
+  const aircraft::AvionicsSignals& a = s.aircraft;
+  const auto& sensed = s.sensors;
+  const std::array<double, kInputs.size()> raw{
+      sensed.accel_body_fps2.x(),
+      sensed.accel_body_fps2.y(),
+      sensed.accel_body_fps2.z(),
+      sensed.euler_rad.y() * kDegPerRad,
+      sensed.euler_rad.z() * kDegPerRad,
+      sensed.euler_rad.x() * kDegPerRad,
+      a.flap_deg,
+      a.throttle_rate_dps,
+      sensed.euler_rates_rps.y(),
+      sensed.euler_rates_rps.x(),
+      sensed.euler_rates_rps.z(),
+      sensed.heading_mag_rad * kDegPerRad,
+      a.baro_altitude_ft,
+      a.y_ft,
+      a.height_ft,
+      a.x_ft,
+      a.runway_altitude_ft,
+      discrete(a.throttle_not_min),
+      discrete(a.flap_in_position),
+      discrete(a.throttle_not_max),
+      s.operate ? 1.0 : -1.0,
+  };
+  std::vector<double> v(raw.size());
+  for (std::size_t i = 0; i < raw.size(); ++i) v[i] = raw[i] * inputs_[i].factor;
+  return v;
+}
+
+void Util2::send(const InterfaceSignals& signals, Avionics& avionics) {
+  in_queue_.push_back(sample(signals));
+  while (in_queue_.size() > static_cast<std::size_t>(config_.delay_in_frames) + 1) in_queue_.pop_front();
+  const std::vector<double>& v = in_queue_.front();
+  for (std::size_t i = 0; i < inputs_.size(); ++i) avionics.set(inputs_[i].cell, v[i]);
+}
+
+aircraft::ControlCommands Util2::receive(const Avionics& avionics, const aircraft::ControlCommands& base) {
+  std::vector<double> v(outputs_.size());
+  for (std::size_t i = 0; i < outputs_.size(); ++i) v[i] = avionics.get(outputs_[i].cell) * outputs_[i].factor;
+  out_queue_.push_back(std::move(v));
+  while (out_queue_.size() > static_cast<std::size_t>(config_.delay_out_frames) + 1) out_queue_.pop_front();
+  const std::vector<double>& d = out_queue_.front();
+  aircraft::ControlCommands c = base;
+  c.elevator_deg = d[0];
+  c.aileron_deg = d[1];
+  c.rudder_deg = d[2];
+  c.throttle_rate_dps = d[3];
+  return c;
+}
+
+}  // namespace sharp::harness

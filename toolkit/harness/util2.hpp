@@ -1,0 +1,60 @@
+#pragma once
+// UTIL2, the aircraft/avionics interface (report section 3.3, Appendix B-1): each frame the 8400
+// side's signals go to the 1819A's STL cells with the B-1 scale factors, with the IC/operate
+// discrete IMODE, and the four commands come back (IDELCS, IDLACS, IDLRCS, IDLTQC). Each direction
+// can be delayed by whole frames: none by default, as in the report's 360 version; the real-time
+// STOLAND had a transmission delay (section 5.2 (3)).
+#include <deque>
+#include <string>
+#include <vector>
+
+#include "aircraft/core/aircraft.hpp"
+#include "aircraft/environment/sensors.hpp"
+#include "harness/avionics.hpp"
+
+namespace sharp::harness {
+
+struct InterfaceConfig {
+  int delay_in_frames = 0;   // 8400 -> 1819A
+  int delay_out_frames = 0;  // 1819A -> 8400
+};
+
+// What UTIL2 reads each frame: the aircraft's signals and, where the environment has sensors, what
+// they measure.
+struct InterfaceSignals {
+  aircraft::AvionicsSignals aircraft;
+  aircraft::environment::SensorOutputs sensors;
+  bool operate = false;  // IMODE: IC (< 0) or operate (> 0)
+};
+
+class Util2 {
+ public:
+  // Resolves the B-1 cells of the avionics' common block once (sharp::Error for a missing cell or
+  // a unit the signal cannot be converted to).
+  Util2(const common::CommonBlock& block, InterfaceConfig config);
+
+  // 8400 -> 1819A: writes this frame's inputs (those of `delay_in_frames` frames ago).
+  void send(const InterfaceSignals& signals, Avionics& avionics);
+  // 1819A -> 8400: the surface and throttle-rate commands (those of `delay_out_frames` frames ago);
+  // the flap command and brakes come from `base`.
+  aircraft::ControlCommands receive(const Avionics& avionics, const aircraft::ControlCommands& base);
+
+  struct Channel {
+    std::string name;  // the STL cell
+    int cell = 0;
+    double factor = 1;  // signal unit -> the cell's unit
+  };
+  const std::vector<Channel>& inputs() const { return inputs_; }
+  const std::vector<Channel>& outputs() const { return outputs_; }
+
+ private:
+  std::vector<double> sample(const InterfaceSignals& s) const;
+
+  InterfaceConfig config_;
+  std::vector<Channel> inputs_;
+  std::vector<Channel> outputs_;
+  std::deque<std::vector<double>> in_queue_;
+  std::deque<std::vector<double>> out_queue_;
+};
+
+}  // namespace sharp::harness
