@@ -13,6 +13,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/sharp_process.hpp"
+
 namespace sharp::test {
 
 // A passing three-way comparison of the attitude-hold scenario (float, fixed, 1819) over `frames`
@@ -24,28 +26,6 @@ nlohmann::json sample_document(std::size_t frames = 600);
 // The awkward case: names that need escaping, no overflows, null wherever the schema allows it, a
 // failing verdict, no core, a configuration without routine timings, a gap in a time history.
 nlohmann::json awkward_document();
-
-// A folder of the test's own, removed afterwards.
-class Scratch {
- public:
-  explicit Scratch(const std::string& name)
-      : dir_(std::filesystem::temp_directory_path() / fmt::format("sharp-report-{}-{}", name, getpid())) {
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~Scratch() { std::filesystem::remove_all(dir_); }
-  Scratch(const Scratch&) = delete;
-  Scratch& operator=(const Scratch&) = delete;
-  std::filesystem::path path(const std::string& name) const { return dir_ / name; }
-
- private:
-  std::filesystem::path dir_;
-};
-
-inline std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 inline std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
