@@ -76,13 +76,29 @@ std::vector<Util2::Channel> resolve(const common::CommonBlock& block, const std:
 
 }  // namespace
 
-Util2::Util2(const common::CommonBlock& block, InterfaceConfig config)
-    : config_(config), inputs_(resolve(block, kInputs, true)), outputs_(resolve(block, kOutputs, false)) {
-  if (config_.delay_in_frames < 0 || config_.delay_out_frames < 0)
-    throw Error("UTIL2: a transmission delay is a whole number of frames, 0 or more");
+DelayLine::DelayLine(int frames, std::size_t width) : delay_(0) {
+  if (frames < 0) throw Error("UTIL2: a transmission delay is a whole number of frames, 0 or more");
+  delay_ = static_cast<std::size_t>(frames);
+  slots_.assign(delay_ + 1, std::vector<double>(width));
 }
 
-std::vector<double> Util2::sample(const InterfaceSignals& s) const {
+void DelayLine::push(std::span<const double> values) {
+  std::copy(values.begin(), values.end(), slots_[pushed_ % slots_.size()].begin());
+  ++pushed_;
+}
+
+std::span<const double> DelayLine::out() const {
+  const std::size_t sent = pushed_ > delay_ ? pushed_ - 1 - delay_ : 0;
+  return slots_[sent % slots_.size()];
+}
+
+Util2::Util2(const common::CommonBlock& block, InterfaceConfig config)
+    : inputs_(resolve(block, kInputs, true)),
+      outputs_(resolve(block, kOutputs, false)),
+      in_(config.delay_in_frames, kInputs.size()),
+      out_(config.delay_out_frames, kOutputs.size()) {}
+
+void Util2::send(const InterfaceSignals& s, Avionics& avionics) {
   const aircraft::AvionicsSignals& a = s.aircraft;
   const auto& sensed = s.sensors;
   const std::array<double, kInputs.size()> raw{
@@ -108,24 +124,18 @@ std::vector<double> Util2::sample(const InterfaceSignals& s) const {
       discrete(a.throttle_not_max),
       s.operate ? 1.0 : -1.0,
   };
-  std::vector<double> v(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) v[i] = raw[i] * inputs_[i].factor;
-  return v;
-}
-
-void Util2::send(const InterfaceSignals& signals, Avionics& avionics) {
-  in_queue_.push_back(sample(signals));
-  while (in_queue_.size() > static_cast<std::size_t>(config_.delay_in_frames) + 1) in_queue_.pop_front();
-  const std::vector<double>& v = in_queue_.front();
+  std::array<double, kInputs.size()> scaled;
+  for (std::size_t i = 0; i < raw.size(); ++i) scaled[i] = raw[i] * inputs_[i].factor;
+  in_.push(scaled);
+  const std::span<const double> v = in_.out();
   for (std::size_t i = 0; i < inputs_.size(); ++i) avionics.set(inputs_[i].cell, v[i]);
 }
 
 aircraft::ControlCommands Util2::receive(const Avionics& avionics, const aircraft::ControlCommands& base) {
-  std::vector<double> v(outputs_.size());
+  std::array<double, kOutputs.size()> v;
   for (std::size_t i = 0; i < outputs_.size(); ++i) v[i] = avionics.get(outputs_[i].cell) * outputs_[i].factor;
-  out_queue_.push_back(std::move(v));
-  while (out_queue_.size() > static_cast<std::size_t>(config_.delay_out_frames) + 1) out_queue_.pop_front();
-  const std::vector<double>& d = out_queue_.front();
+  out_.push(v);
+  const std::span<const double> d = out_.out();
   aircraft::ControlCommands c = base;
   c.elevator_deg = d[0];
   c.aileron_deg = d[1];

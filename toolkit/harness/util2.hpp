@@ -4,7 +4,7 @@
 // discrete IMODE, and the four commands come back (IDELCS, IDLACS, IDLRCS, IDLTQC). Each direction
 // can be delayed by whole frames: none by default, as in the report's 360 version; the real-time
 // STOLAND had a transmission delay (section 5.2 (3)).
-#include <deque>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -25,6 +25,20 @@ struct InterfaceSignals {
   aircraft::AvionicsSignals aircraft;
   aircraft::environment::SensorOutputs sensors;
   bool operate = false;  // IMODE: IC (< 0) or operate (> 0)
+};
+
+// Values sent one frame and delivered `frames` frames later (the first frame's until then), in
+// storage allocated once.
+class DelayLine {
+ public:
+  DelayLine(int frames, std::size_t width);
+  void push(std::span<const double> values);
+  std::span<const double> out() const;
+
+ private:
+  std::size_t delay_;
+  std::vector<std::vector<double>> slots_;
+  std::size_t pushed_ = 0;
 };
 
 class Util2 {
@@ -48,13 +62,10 @@ class Util2 {
   const std::vector<Channel>& outputs() const { return outputs_; }
 
  private:
-  std::vector<double> sample(const InterfaceSignals& s) const;
-
-  InterfaceConfig config_;
   std::vector<Channel> inputs_;
   std::vector<Channel> outputs_;
-  std::deque<std::vector<double>> in_queue_;
-  std::deque<std::vector<double>> out_queue_;
+  DelayLine in_;
+  DelayLine out_;
 };
 
 }  // namespace sharp::harness

@@ -1,0 +1,81 @@
+// UTIL2: the B-1 channels, their unit conversion, the transmission delay and the A/D end stops.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "aircraft/units.hpp"
+#include "avionics-fixed/program.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "common/common_block.hpp"
+#include "harness/util2.hpp"
+#include "support/error.hpp"
+
+using namespace sharp;
+using namespace sharp::harness;
+
+namespace {
+
+InterfaceSignals level_flight() {
+  InterfaceSignals s;
+  s.aircraft.x_ft = -30000;
+  s.aircraft.height_ft = 2160;
+  s.sensors.euler_rad = {0.0, aircraft::rad(-3.95), 0.0};
+  s.sensors.euler_rates_rps = {0.0, 0.01, 0.0};
+  s.sensors.accel_body_fps2 = {0.0, 0.0, -aircraft::kGravityFps2};
+  s.operate = true;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("UTIL2 writes the B-1 cells at their scales", "[util2]") {
+  Avionics avionics(stoland::program(), Configuration::uniform(Form::fixed), nullptr);
+  Util2 util2(stl::table(), {});
+  util2.send(level_flight(), avionics);
+  CHECK(avionics.word(stl::ITHETA.number).value() == -1422);  // -3.95 deg x 360
+  CHECK(avionics.word(stl::IXCG.number).value() == -7500);    // 1/4 per ft
+  CHECK(avionics.word(stl::IHCG.number).value() == 8640);     // 4 per ft
+  CHECK(avionics.word(stl::IACCZB.number).value() == -250);   // -1 g at 1000/4g
+  CHECK(avionics.word(stl::ITHDOT.number).value() == 206);    // 0.01 rad/s x 20626.5
+  CHECK(avionics.word(stl::IMODE.number).value() == 1);
+  CHECK(avionics.overflows().empty());
+  const auto names = [](const std::vector<Util2::Channel>& c) {
+    std::vector<std::string> n;
+    for (const auto& ch : c) n.push_back(ch.name);
+    return n;
+  };
+  CHECK(names(util2.outputs()) == std::vector<std::string>{"IDELCS", "IDLACS", "IDLRCS", "IDLTQC"});
+  CHECK(util2.inputs().size() == 21);
+}
+
+TEST_CASE("UTIL2 delays each direction by whole frames", "[util2]") {
+  Avionics avionics(stoland::program(), Configuration::uniform(Form::fixed), nullptr);
+  Util2 util2(stl::table(), {.delay_in_frames = 2, .delay_out_frames = 1});
+  std::vector<double> theta, elevator;
+  for (int k = 0; k < 5; ++k) {
+    InterfaceSignals s = level_flight();
+    s.sensors.euler_rad.y() = aircraft::rad(k);
+    util2.send(s, avionics);
+    theta.push_back(avionics.get(stl::ITHETA.number));
+    avionics.set(stl::IDELCS.number, 0.5 * k);
+    elevator.push_back(util2.receive(avionics, {}).elevator_deg);
+  }
+  CHECK(theta == std::vector<double>{0, 0, 0, 1, 2});  // the first frame's until two have passed
+  CHECK(elevator[0] == Approx(0));
+  CHECK(elevator[1] == Approx(0).margin(0.01));
+  CHECK(elevator[4] == Approx(1.5).margin(0.01));  // sent one frame earlier, at the D/A's resolution
+  CHECK_THROWS_WITH(Util2(stl::table(), {.delay_in_frames = -1}), Catch::Contains("whole number of frames"));
+}
+
+TEST_CASE("a signal beyond the word saturates and is recorded", "[util2]") {
+  Avionics avionics(stoland::program(), Configuration::uniform(Form::fixed), nullptr);
+  Util2 util2(stl::table(), {});
+  InterfaceSignals s = level_flight();
+  s.aircraft.x_ft = -600000;  // beyond 131071 counts at 1/4 per ft
+  util2.send(s, avionics);
+  CHECK(avionics.word(stl::IXCG.number).value() == -131071);
+  const auto records = avionics.overflows();
+  REQUIRE(records.size() == 1);
+  CHECK(records[0].source == "interface");
+  CHECK(records[0].cell == "IXCG");
+}
