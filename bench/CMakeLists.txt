@@ -6,7 +6,10 @@ function(sharp_bench name)
   target_link_libraries(${name} PRIVATE sharp_options benchmark::benchmark ${B_LIBS})
 endfunction()
 
-sharp_bench(aircraft_cycle aircraft_cycle.cpp LIBS sharp_aircraft sharp_aircraft_environment)
-sharp_bench(environment_cycle environment_cycle.cpp LIBS sharp_aircraft_environment)
+add_subdirectory(workloads)
+
+sharp_bench(aircraft_cycle aircraft_cycle.cpp LIBS sharp_bench_workloads)
+sharp_bench(environment_cycle environment_cycle.cpp LIBS sharp_bench_workloads)
 sharp_bench(fixed_kernel fixed_kernel.cpp LIBS sharp_fixed)
-sharp_bench(emu_throughput emu_throughput.cpp LIBS sharp_emu)
+sharp_bench(emu_throughput emu_throughput.cpp LIBS sharp_bench_workloads)
+sharp_bench(closed_loop closed_loop.cpp LIBS sharp_bench_workloads sharp_program)

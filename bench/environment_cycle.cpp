@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "aircraft/environment/environment.hpp"
+#include "bench/workloads/aircraft.hpp"
 
 namespace env = sharp::aircraft::environment;
 using sharp::aircraft::Kinematics;
@@ -11,10 +12,7 @@ using sharp::aircraft::Kinematics;
 namespace {
 
 env::EnvironmentConfig config(bool sensor_noise) {
-  env::EnvironmentConfig c;
-  c.seed = sharp::random::Seed{1975};
-  c.wind = env::WindConfig::altitude_variable(env::stoland_wind(15 * sharp::aircraft::kFpsPerKt));
-  c.turbulence = env::TurbulenceConfig::mil_f_8785c(env::TurbulenceSeverity::moderate);
+  env::EnvironmentConfig c = sharp::bench::stoland_environment();
   if (sensor_noise) {
     for (auto* group : {&c.sensors.accelerometer, &c.sensors.attitude, &c.sensors.rate_gyro})
       for (env::ErrorSpec& e : *group) {

@@ -9,5 +9,5 @@ target_link_libraries(sharp PRIVATE sharp_aircraft)
 target_link_libraries(sharp PRIVATE sharp_avionics_fixed)  # `sharp demo`: LATINT in NEWFI form
 target_sources(sharp PRIVATE stl.cpp)
 target_link_libraries(sharp PRIVATE sharp_stl)
-target_sources(sharp PRIVATE compare.cpp equiv.cpp)  # docs/harness.md
-target_link_libraries(sharp PRIVATE sharp_harness sharp_report sharp_program)
+target_sources(sharp PRIVATE compare.cpp equiv.cpp bench.cpp)  # docs/harness.md, docs/benchmarks.md
+target_link_libraries(sharp PRIVATE sharp_harness sharp_report sharp_program sharp_bench_workloads)

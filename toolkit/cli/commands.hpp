@@ -11,6 +11,7 @@ struct ExitStatus {
 
 void add_compare_command(CLI::App& app);  // compare (docs/harness.md)
 void add_equiv_commands(CLI::App& app);   // equiv, audit
+void add_bench_command(CLI::App& app);    // bench (docs/benchmarks.md)
 
 void add_demo_command(CLI::App& app);
 void add_asm_commands(CLI::App& app);  // asm, disasm

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   sharp::cli::add_stl_command(app);
   sharp::cli::add_compare_command(app);
   sharp::cli::add_equiv_commands(app);
+  sharp::cli::add_bench_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
