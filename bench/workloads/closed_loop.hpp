@@ -21,8 +21,9 @@ std::string_view loop_name(Loop loop);  // float, fixed, fixed-traced, 1819, loc
 // The operate time of one benchmark flight: the approach reaches the ground after about 45 s.
 inline constexpr double kLoopSeconds = 30;
 
-// The STOL approach trim with the STOLAND wind and moderate turbulence (bench/workloads/aircraft.hpp), navaids generated every frame, the SAS
-// and attitude hold engaged, for `duration_s` of operate time after the default I.C. frames.
+// The STOL approach trim with the STOLAND wind and moderate turbulence (bench/workloads/aircraft.hpp),
+// navaids generated every frame, the SAS and attitude hold engaged (IDS07 = IDS06 = -1), for
+// `duration_s` of operate time after the default I.C. frames.
 harness::Scenario loop_scenario(Loop loop, double duration_s = kLoopSeconds);
 
 // Runs the scenario without keeping histories (harness::RunOptions::record off) and gives the

@@ -37,8 +37,8 @@ using Unit = std::function<double()>;
 struct Benchmark {
   std::string_view key;
   std::string_view what;
-  double target;          // the issue's goal; 0: none
-  std::string_view goal_source;
+  double target;                  // the issue's goal; 0: none
+  std::string_view goal_source;   // the issue that sets it
   std::function<Unit()> prepare;  // builds the workload once
 };
 
@@ -171,7 +171,8 @@ nlohmann::ordered_json to_json(const std::vector<Result>& results, double second
     spread[key] = {{"min", *lo}, {"max", *hi}, {"samples", r.measurement.cpu_rates.size()},
                    {"units_per_sample", r.measurement.units_per_sample}};
     if (r.benchmark->target > 0)
-      targets[key] = {{"target", r.benchmark->target}, {"source", r.benchmark->goal_source}, {"pass", r.meets_target()}};
+      targets[key] = {
+          {"target", r.benchmark->target}, {"source", r.benchmark->goal_source}, {"pass", r.meets_target()}};
     repetitions = std::min(repetitions, static_cast<int>(r.measurement.cpu_rates.size()));
   }
   j["repetitions"] = repetitions;
