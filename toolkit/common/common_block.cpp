@@ -235,6 +235,10 @@ CommonBlock::CommonBlock(std::string name, std::size_t size, std::vector<CellSpe
     by_name_.emplace(s->name, i);
     by_label_.emplace(s->label, i);
   }
+  covering_.assign(size_ + 1, -1);
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    for (int n = cells_[i].cell; n < cells_[i].cell + cells_[i].count; ++n)
+      covering_[static_cast<std::size_t>(n)] = static_cast<std::int32_t>(i);
 }
 
 const CellSpec* CommonBlock::at(std::size_t position) const {
@@ -270,11 +274,9 @@ std::vector<const CellSpec*> CommonBlock::listing_order() const {
 }
 
 const CellSpec* CommonBlock::covering(int cell) const {
-  const auto after = std::upper_bound(cells_.begin(), cells_.end(), cell,
-                                      [](int n, const CellSpec& c) { return n < c.cell; });
-  if (after == cells_.begin()) return nullptr;
-  const CellSpec& c = *std::prev(after);
-  return cell < c.cell + c.count ? &c : nullptr;
+  if (cell < 0 || static_cast<std::size_t>(cell) >= covering_.size()) return nullptr;
+  const std::int32_t i = covering_[static_cast<std::size_t>(cell)];
+  return i < 0 ? nullptr : &cells_[static_cast<std::size_t>(i)];
 }
 
 const CellSpec& CommonBlock::covering_or_throw(int cell) const {

@@ -109,6 +109,9 @@ class CommonBlock {
   std::vector<CellSpec> aliases_;
   std::unordered_map<std::string_view, std::size_t> by_name_;  // names and aliases
   std::unordered_map<std::string_view, std::size_t> by_label_;
+  // cell number -> index into cells_ of the spec covering it, or -1: covering() is on every
+  // scaling of the closed loop's hot path.
+  std::vector<std::int32_t> covering_;
 };
 
 // How the tables print a spec: IPHCOM, IDZG(14) for an array, IDZG5=IDZG(5) or IDELSC=IDLACS for an
