@@ -148,9 +148,8 @@ json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, j
 void add_overflows(const RunResult& r, const std::vector<ConfigRun>& set, std::string_view suffix, json& out,
                    json& failures) {
   const double ic = static_cast<double>(r.scenario->ic_frames);
-  for (const ConfigRun& run : set) {
-    const std::string config = run.name + std::string(suffix);
-    const ConfigRun& c = run;
+  for (const ConfigRun& c : set) {
+    const std::string config = c.name + std::string(suffix);
     using Key = std::tuple<std::string, std::string, std::string, std::string, std::string>;
     struct Group {
       std::uint64_t count = 0;

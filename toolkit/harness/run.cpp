@@ -194,6 +194,12 @@ void fly(const Program& program, const Flown& f, RunResult& result, std::vector<
     for (ConfigRun& r : set) new_flight()->add(r, block, scenario.interface);
   }
   const auto frames = static_cast<std::size_t>(std::llround(scenario.duration_s / kCycleSeconds));
+  if (f.options.record)  // the histories grow without reallocating in the frame loop
+    for (ConfigRun& r : set) {
+      r.trajectory.reserve(frames * kTrajectory.size());
+      r.cells.reserve(frames * result.cells.size());
+      r.bits.reserve(frames * result.cells.size());
+    }
   for (auto& flight : flights) {
     flight->set(f.block_data);
     flight->set(f.udat);
