@@ -1,5 +1,6 @@
 // toolkit/word against the independent Boost.Multiprecision model (reference.hpp): random operands
 // from a fixed seed, every edge-case combination, and exhaustive sweeps where the domain is small.
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -79,7 +80,8 @@ class Operands {
     const std::int64_t d = divisor.magnitude() == 0 ? 1 : divisor.magnitude();
     const std::int64_t q = static_cast<std::int64_t>((r >> 2) % (2 * (w::kWordMax + 1) + 64));
     const std::int64_t rem = static_cast<std::int64_t>((r >> 24) % static_cast<std::uint64_t>(d));
-    const std::int64_t v = q * d + rem;
+    // The largest quotients times the largest divisors pass the accumulator's range: keep in it.
+    const std::int64_t v = std::min(q * d + rem, w::kAccMax);
     return *Accumulator::from_int((r & 2) ? -v : v);
   }
 
@@ -117,10 +119,15 @@ class Mismatches {
 cpp_int pat(Word x) { return cpp_int(x.bits()); }
 cpp_int pat(Accumulator x) { return cpp_int(x.bits()); }
 
+// A register holds its pattern sign-extended; a result that held anything else would compute wrongly
+// later while its bits() still looked right.
+bool canonical(Word x) { return Word::from_bits(x.bits()) == x; }
+bool canonical(Accumulator x) { return Accumulator::from_bits(x.bits()) == x; }
+
 template <class R, class T>
 void expect_result(Mismatches& m, const char* op, const T& a, const T& b, const R& got,
                    const ref::Outcome& want) {
-  m.expect(pat(got.value) == want.pattern && got.overflow == want.overflow, [&] {
+  m.expect(pat(got.value) == want.pattern && got.overflow == want.overflow && canonical(got.value), [&] {
     return std::string(op) + " " + octal(pat(a)) + ", " + octal(pat(b)) + ": got " +
            octal(pat(got.value)) + (got.overflow ? " (overflow)" : "") + ", want " +
            octal(want.pattern) + (want.overflow ? " (overflow)" : "");
@@ -129,7 +136,7 @@ void expect_result(Mismatches& m, const char* op, const T& a, const T& b, const 
 
 template <class T>
 void expect_pattern(Mismatches& m, const std::string& what, const T& got, const cpp_int& want) {
-  m.expect(pat(got) == want,
+  m.expect(pat(got) == want && canonical(got),
            [&] { return what + ": got " + octal(pat(got)) + ", want " + octal(want); });
 }
 
@@ -235,8 +242,12 @@ TEST_CASE("complement matches the reference (exhaustive over words)") {
 
 TEST_CASE("multiply matches the reference") {
   binary_property<Word>(4, [](Mismatches& m, Word a, Word b) {
-    expect_pattern(m, "multiply " + octal(pat(a)) + ", " + octal(pat(b)), w::multiply(a, b),
-                   ref::multiply(pat(a), pat(b)));
+    const cpp_int want = ref::multiply(pat(a), pat(b));
+    expect_pattern(m, "multiply " + octal(pat(a)) + ", " + octal(pat(b)), w::multiply(a, b), want);
+    const ref::Number n = ref::acc_format().decode(want);
+    const w::SignMagnitude p = w::product(a, b);
+    m.expect(cpp_int(p.magnitude) == n.magnitude() && p.negative == (n.sign() ? -1 : 0),
+             [&] { return "product " + octal(pat(a)) + ", " + octal(pat(b)); });
   });
 }
 
@@ -247,7 +258,7 @@ TEST_CASE("divide matches the reference, including overflow and division by zero
     const w::Quotient got = w::divide(n, d);
     const ref::Division want = ref::divide(pat(n), pat(d));
     const auto status = static_cast<int>(want.status);
-    m.expect(pat(got.a) == want.a && static_cast<int>(got.status) == status, [&] {
+    m.expect(pat(got.a) == want.a && static_cast<int>(got.status) == status && canonical(got.a), [&] {
       return "divide " + octal(pat(n)) + " by " + octal(pat(d)) + ": got " + octal(pat(got.a)) +
              " status " + std::to_string(static_cast<int>(got.status)) + ", want " +
              octal(want.a) + " status " + std::to_string(status);
@@ -280,7 +291,7 @@ TEST_CASE("round_to_upper matches the reference") {
   unary_property<Accumulator>(8, [](Mismatches& m, Accumulator a, unsigned) {
     const auto got = w::round_to_upper(a);
     const auto want = ref::round_to_upper(pat(a));
-    m.expect(pat(got.value) == want.pattern && got.overflow == want.overflow, [&] {
+    m.expect(pat(got.value) == want.pattern && got.overflow == want.overflow && canonical(got.value), [&] {
       return "round_to_upper " + octal(pat(a)) + ": got " + octal(pat(got.value)) +
              (got.overflow ? " (overflow)" : "") + ", want " + octal(want.pattern) +
              (want.overflow ? " (overflow)" : "");
@@ -354,8 +365,11 @@ TEST_CASE("accumulator from_int / value round-trip and decode as the reference")
   };
   const auto check_pattern = [&](Accumulator a) {
     const ref::Number n = f.decode(pat(a));
+    const auto sm = w::SignMagnitude::of(a);
     m.expect(cpp_int(a.value()) == n.value && a.negative() == n.sign() &&
                  a.is_zero() == (n.value == 0) && cpp_int(a.magnitude()) == n.magnitude() &&
+                 cpp_int(sm.magnitude) == n.magnitude() && sm.negative == (n.sign() ? -1 : 0) &&
+                 sm.accumulator() == a && canonical(a.au()) && canonical(a.al()) &&
                  pat(Accumulator(a.au(), a.al())) == pat(a) &&
                  pat(a) == pat(a.au()) * ref::pow2(18) + pat(a.al()),
              [&] { return "decode " + octal(pat(a)); });
@@ -379,6 +393,22 @@ TEST_CASE("extend sign-fills AU from every word") {
     const ref::Number n = ref::word_format().decode(p);
     expect_pattern(m, "extend " + octal(p), Accumulator::extend(a), ref::acc_format().encode(n));
   }
+  m.report();
+}
+
+TEST_CASE("compare_values orders values, -0 equal to +0") {
+  Mismatches m;
+  const auto check = [&](Word a, Word b) {
+    m.expect(w::compare_values(a, b) == (a.value() <=> b.value()),
+             [&] { return "compare_values " + octal(pat(a)) + ", " + octal(pat(b)); });
+  };
+  for (std::uint32_t p = 0; p <= w::kWordMask; ++p)
+    for (auto q : word_edges()) {
+      check(Word::from_bits(p), from_pattern<Word>(q));
+      check(from_pattern<Word>(q), Word::from_bits(p));
+    }
+  Operands ops(14);
+  for (long i = 0; i < kCases; ++i) check(ops.word(), ops.word());
   m.report();
 }
 
