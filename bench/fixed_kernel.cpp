@@ -1,8 +1,11 @@
 // The cost of the NEWFI types on a small control law: a PI pitch-attitude loop with limiters, run
 // over an array of inputs (1) in raw int32_t, (2) as hand-written toolkit/word calls, (3) with the
 // untraced policy, (4) with the recording policy (overflow records, ranges, op counts). The goal is
-// (3) within 1.5x of (1); (3) against (2) is the cost of the types themselves. Before timing, main()
-// checks that all forms compute the same elevator commands.
+// (3) within 1.5x of (1); (3) against (2) is the cost of the types themselves. Every form keeps the
+// routine's state in a local, raw int32_t in a struct, the others in a common block of 8 words, so
+// the compiler may keep it in registers alike. Before timing, main() checks that all forms compute
+// the same elevator commands.
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <random>
@@ -118,26 +121,27 @@ void run_raw(std::span<std::int32_t> out) {
   }
 }
 
-// The same law as hand-written toolkit/word calls on machine words: the floor for anything that
-// computes with the machine's arithmetic. The untraced NEWFI matching it shows the types are free.
+// The same law as hand-written toolkit/word calls on machine words (a product kept as sign and
+// magnitude for its divide, as NEWFI's Wide keeps it): the floor for anything that computes with the
+// machine's arithmetic. The untraced NEWFI matching it shows the types are free.
 void run_word_calls(std::span<Word> out) {
   namespace w = sharp::word;
   const Inputs& in = inputs();
   const Word ki = *Word::from_int(kKi), kp = *Word::from_int(kKp), k1000 = *Word::from_int(1000);
   const Word int_limit = *Word::from_int(kIntLimit), cmd_limit = *Word::from_int(kCmdLimit);
   const Word k1250 = *Word::from_int(1250), k7443 = *Word::from_int(7443);
-  std::vector<Word> ia(8);
+  std::array<Word, 8> ia{};
   for (std::size_t i = 0; i < out.size(); ++i) {
     ia[0] = in.cmd_words[i];
     ia[1] = in.theta_words[i];
     const Word err = w::subtract(ia[0], ia[1]).value;
-    ia[2] = w::add(ia[2], w::divide(w::multiply(err, ki), k1000).quotient()).value;
+    ia[2] = w::add(ia[2], w::divide(w::product(err, ki), k1000).quotient()).value;
     if (ia[2].value() > int_limit.value()) ia[2] = int_limit;
     else if (ia[2].value() < -int_limit.value()) ia[2] = w::complement(int_limit);
-    Word cmd = w::add(w::divide(w::multiply(err, kp), k1000).quotient(), ia[2]).value;
+    Word cmd = w::add(w::divide(w::product(err, kp), k1000).quotient(), ia[2]).value;
     if (cmd.value() > cmd_limit.value()) cmd = cmd_limit;
     else if (cmd.value() < -cmd_limit.value()) cmd = w::complement(cmd_limit);
-    ia[3] = w::divide(w::multiply(cmd, k1250), k7443).quotient();
+    ia[3] = w::divide(w::product(cmd, k1250), k7443).quotient();
     out[i] = ia[3];
   }
 }
@@ -145,7 +149,7 @@ void run_word_calls(std::span<Word> out) {
 template <fx::policy P>
 void run_newfi(std::span<Word> out) {
   const Inputs& in = inputs();
-  std::vector<Word> block(8);
+  std::array<Word, 8> block{};
   PitchCells<P> v(block);
   for (std::size_t i = 0; i < out.size(); ++i) {
     v.ITHCMD.set_word(in.cmd_words[i]);

@@ -104,7 +104,8 @@ TEST_CASE("scales and units of products and quotients") {
 
 TEST_CASE("the untraced policy is plain integer code on the word") {
   STATIC_REQUIRE(sizeof(Angle) == sizeof(Word));
-  STATIC_REQUIRE(sizeof(Product) == sizeof(sharp::word::Accumulator));
+  // A wide value is the accumulator as sign and magnitude, the form MULAL makes and DIVA takes.
+  STATIC_REQUIRE(sizeof(Product) == sizeof(sharp::word::SignMagnitude));
   STATIC_REQUIRE(std::is_trivially_copyable_v<Angle>);
   STATIC_REQUIRE(sizeof(fx::Variable<Angle>) == 2 * sizeof(void*));
   // Evaluated by the compiler: no trace context, no hidden state.

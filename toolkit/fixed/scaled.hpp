@@ -146,7 +146,9 @@ struct Ops {
   template <class T, class Register>
   static constexpr T make(Register r, const meta_t<typename T::policy>& m) {
     T t;
-    if constexpr (is_wide<T>::value) t.acc_ = r;
+    if constexpr (is_wide<T>::value && std::same_as<Register, word::Accumulator>)
+      t.acc_ = word::SignMagnitude::of(r);
+    else if constexpr (is_wide<T>::value) t.acc_ = r;
     else t.word_ = r;
     t.meta_ = m;
     return t;
@@ -170,7 +172,7 @@ struct Ops {
   // The register a value lives in: AL for a word, A for a wide value.
   template <class T>
   static constexpr auto reg(const T& v) {
-    if constexpr (is_wide<T>::value) return v.acc_;
+    if constexpr (is_wide<T>::value) return v.acc_.accumulator();
     else return v.word_;
   }
 
@@ -211,7 +213,7 @@ struct Ops {
   static constexpr R multiply(const A& a, const B& b) {
     using P = typename R::policy;
     if constexpr (P::instrumented) charge_multiply(origin(a), a.word_, origin(b));
-    return make<R>(word::multiply(a.word_, b.word_), carry<P>(a.meta_, b.meta_));
+    return make<R>(word::product(a.word_, b.word_), carry<P>(a.meta_, b.meta_));
   }
 
   template <class R, class W, class D>
@@ -222,7 +224,7 @@ struct Ops {
     const bool failed = q.status != word::DivideStatus::ok;
     return make<R>(q.quotient(), settle<P>(failed, [&] {
       const auto op = q.status == word::DivideStatus::divide_by_zero ? Operation::divide_by_zero : Operation::divide;
-      return step(op, Operand::of(dividend.acc_), Operand::of(divisor.word_), Operand::of(q.a), where);
+      return step(op, Operand::of(reg(dividend)), Operand::of(divisor.word_), Operand::of(q.a), where);
     }, dividend.meta_, divisor.meta_));
   }
 
@@ -258,32 +260,31 @@ struct Ops {
   // AL is the result when A's value fits a word; otherwise the overflow keeps AL's pattern.
   template <class R, class W>
   static constexpr R narrow(const W& a, std::source_location where) {
-    const word::Word al = a.acc_.al();
-    const std::int64_t v = a.acc_.value();
-    const bool overflow = v > word::kWordMax || v < -word::kWordMax;
+    const word::Word al = reg(a).al();
+    const bool overflow = a.acc_.magnitude > static_cast<std::uint64_t>(word::kWordMax);
     return make<R>(al, settle<typename W::policy>(overflow, [&] {
-      return step(Operation::narrow, Operand::of(a.acc_), Operand::of(al), where);
+      return step(Operation::narrow, Operand::of(reg(a)), Operand::of(al), where);
     }, a.meta_));
   }
 
   template <class R, class W>
   static constexpr R round_upper(const W& a, std::source_location where) {
     if constexpr (W::policy::instrumented) charge(op::RND);
-    const auto r = word::round_to_upper(a.acc_);
+    const auto r = word::round_to_upper(reg(a));
     return make<R>(r.value, settle<typename W::policy>(r.overflow, [&] {
-      return step(Operation::round, Operand::of(a.acc_), Operand::of(r.value), where);
+      return step(Operation::round, Operand::of(reg(a)), Operand::of(r.value), where);
     }, a.meta_));
   }
 
   template <class T>
   static constexpr std::strong_ordering compare(const T& a, const T& b, const isa::Instruction& jump) {
     if constexpr (T::policy::instrumented) charge_compare(origin(a), a.word_, origin(b), jump);
-    return a.word_.value() <=> b.word_.value();
+    return word::compare_values(a.word_, b.word_);
   }
   template <class T>
   static constexpr std::strong_ordering compare_zero(const T& a, const isa::Instruction& jump) {
     if constexpr (T::policy::instrumented) charge_unary(origin(a), a.word_, jump);
-    return a.word_.value() <=> 0;
+    return word::compare_values(a.word_, word::Word::plus_zero());
   }
 
   template <class R, class T>
@@ -375,8 +376,8 @@ class Wide {
 
   constexpr Wide() = default;  // +0
 
-  constexpr word::Accumulator accumulator() const { return acc_; }
-  constexpr std::int64_t counts() const { return acc_.value(); }
+  constexpr word::Accumulator accumulator() const { return acc_.accumulator(); }
+  constexpr std::int64_t counts() const { return accumulator().value(); }
 
   friend constexpr Wide operator+(operand_t<Wide, P> a, const Wide& b) {
     return detail::Ops::add_or_subtract(value_of(a), b, false, where_of(a));
@@ -403,7 +404,7 @@ class Wide {
 
  private:
   friend struct detail::Ops;
-  word::Accumulator acc_{};
+  word::SignMagnitude acc_{};  // A as MULAL leaves it and DIVA takes it (see word::SignMagnitude)
   [[no_unique_address]] detail::meta_t<P> meta_{};
 };
 
