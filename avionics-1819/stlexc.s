@@ -14,9 +14,13 @@ STLEXC   0'0                STOL EXECUTIVE
          RJP'INTEGN
          RJP'INTEGC
          RJP'ENGAGE
+3        MODE LOGIC (MODES.S)
+3        VERTICAL MODES (VERTICAL.S)
+3        LATERAL MODES (LATERAL.S)
          RJP'PITATT
          RJP'ROLATT
          RJP'PITSAS
          RJP'RYSAS
+3        AUTOTHROTTLE AND FLAPS (SPEED.S)
          IJP'STLEXC
 3*****

@@ -10,7 +10,7 @@ target_include_directories(sharp_avionics_fixed PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed sharp_stl PRIVATE sharp_options)
 
 # sharp_program: the STOLAND program of routines registered once in three forms (program.hpp).
-add_library(sharp_program program.cpp)
+add_library(sharp_program program.cpp program_modes.cpp program_vertical.cpp program_lateral.cpp program_speed.cpp)
 target_include_directories(sharp_program PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_program
   PUBLIC sharp_harness sharp_stl sharp_avionics_fixed sharp_avionics_float sharp_avionics_1819

@@ -14,6 +14,7 @@
 #include "avionics-fixed/latint.hpp"
 #include "avionics-fixed/limit.hpp"
 #include "avionics-fixed/pitch.hpp"
+#include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/clock.hpp"
@@ -52,7 +53,6 @@ constexpr std::string_view kIntegralDrift =
 constexpr std::string_view kWashoutDrift =
     "a washout's rounding settles at 0.5 count x its time constant / 50 ms: 50 counts for ITWSHR up to 5 s";
 
-constexpr double kDiscrete = -1;  // a discrete draws -1 or 0
 constexpr double kMode = -1, kOperate = 1;
 
 std::int32_t value(std::span<const word::Word> block, int number) {
@@ -74,10 +74,6 @@ bool ial_holds_the_test(std::span<const word::Word> after) {
   return value(after, cell::IAL.number) == std::abs(value(after, cell::IPHCOM.number)) - 1800;
 }
 
-// Where a routine's three forms are, for the reports.
-struct Files {
-  std::string_view float_source, fixed_source, listing;
-};
 constexpr Files kLatint{"avionics-float/latint.cpp", "avionics-fixed/latint.hpp", "avionics-1819/latint.s"};
 constexpr Files kLimit{"avionics-float/limit.cpp", "avionics-fixed/limit.hpp", "avionics-1819/limit.s"};
 constexpr Files kInteg{"avionics-float/integ.cpp", "avionics-fixed/integ.hpp", "avionics-1819/integ.s"};
@@ -87,20 +83,6 @@ constexpr Files kEngage{"avionics-float/engage.cpp", "avionics-fixed/engage.hpp"
 constexpr Files kPitch{"avionics-float/pitch.cpp", "avionics-fixed/pitch.hpp", "avionics-1819/pitch.s"};
 constexpr Files kRoll{"avionics-float/roll.cpp", "avionics-fixed/roll.hpp", "avionics-1819/roll.s"};
 
-// A routine's spec without its cells, which the caller adds.
-harness::RoutineSpec spec(std::string_view name, std::string_view description,
-                          void (*floating)(harness::FloatBlock), harness::FixedForm fixed,
-                          const Files& files) {
-  harness::RoutineSpec r;
-  r.name = name;
-  r.description = description;
-  r.floating = floating;
-  r.fixed = fixed;
-  r.float_source = files.float_source;
-  r.fixed_source = files.fixed_source;
-  r.listing = files.listing;
-  return r;
-}
 
 harness::RoutineSpec latint() {
   harness::RoutineSpec r =
@@ -245,13 +227,23 @@ harness::RoutineSpec rysas() {
   return r;
 }
 
+void append(std::vector<std::string_view>& frame, std::vector<harness::RoutineSpec>& routines, Area area) {
+  frame.insert(frame.end(), area.frame.begin(), area.frame.end());
+  for (harness::RoutineSpec& r : area.routines) routines.push_back(std::move(r));
+}
+
 harness::Program build() {
   harness::Program p;
   p.name = "STOLAND";
   p.block = &cell::table();
   p.routines = {input(),  clock(),  integg(), integn(), integc(), engage(),
                 pitatt(), rolatt(), pitsas(), rysas(),  limit(),  latint()};
-  p.frame = {"INPUT", "CLOCK", "INTEGG", "INTEGN", "INTEGC", "ENGAGE", "PITATT", "ROLATT", "PITSAS", "RYSAS"};
+  p.frame = {"INPUT", "CLOCK", "INTEGG", "INTEGN", "INTEGC", "ENGAGE"};
+  append(p.frame, p.routines, modes_area());
+  append(p.frame, p.routines, vertical_area());
+  append(p.frame, p.routines, lateral_area());
+  for (std::string_view name : {"PITATT", "ROLATT", "PITSAS", "RYSAS"}) p.frame.push_back(name);
+  append(p.frame, p.routines, speed_area());
   p.executive = "STLEXC";
   const auto sources = avionics_1819::sources();
   p.listing_sources.assign(sources.begin(), sources.end());
@@ -268,7 +260,10 @@ const harness::Program& program() {
   return p;
 }
 
-std::vector<std::pair<int, double>> block_data() {
+namespace {
+
+// The gains, limits and time constants of the attitude holds and the SAS, and the touchdown cut-off.
+std::vector<std::pair<int, double>> attitude_block_data() {
   return {
       // PITCH ATTITUDE HOLD AND SAS
       {cell::IKTHT.number, 3.0},    // deg elevator per deg
@@ -291,6 +286,30 @@ std::vector<std::pair<int, double>> block_data() {
       // TOUCHDOWN CUT-OFF: THE CG 8 FT ABOVE THE RUNWAY, THE MAIN WHEELS ON IT
       {cell::IZ.number, -8.0},
   };
+}
+
+}  // namespace
+
+harness::RoutineSpec spec(std::string_view name, std::string_view description,
+                          void (*floating)(harness::FloatBlock), harness::FixedForm fixed, const Files& files) {
+  harness::RoutineSpec r;
+  r.name = name;
+  r.description = description;
+  r.floating = floating;
+  r.fixed = fixed;
+  r.float_source = files.float_source;
+  r.fixed_source = files.fixed_source;
+  r.listing = files.listing;
+  return r;
+}
+
+std::vector<std::pair<int, double>> block_data() {
+  std::vector<std::pair<int, double>> all = attitude_block_data();
+  for (Area (*area)() : {&modes_area, &vertical_area, &lateral_area, &speed_area}) {
+    const std::vector<std::pair<int, double>> gains = area().block_data;
+    all.insert(all.end(), gains.begin(), gains.end());
+  }
+  return all;
 }
 
 }  // namespace sharp::stoland

@@ -14,7 +14,8 @@ namespace sharp::stoland {
 const harness::Program& program();
 
 // BLOCK DATA (the report's EBLOCK): cell number -> default value in physical units: the gains,
-// limits and time constants of the attitude holds and the SAS, and the touchdown cut-off height.
+// limits and time constants of the attitude holds, the SAS and each autopilot area, and the
+// touchdown cut-off height.
 std::vector<std::pair<int, double>> block_data();
 
 }  // namespace sharp::stoland

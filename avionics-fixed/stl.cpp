@@ -52,6 +52,10 @@ std::vector<common::CellSpec> specs() {
   alias_spec(NAME, #LABEL, TARGET, INDEX, ADDRESS, EVIDENCE),
 #include "avionics-fixed/stl_cells.def"
 #include "avionics-fixed/stl_routine_cells.def"
+#include "avionics-fixed/stl_modes_cells.def"
+#include "avionics-fixed/stl_vertical_cells.def"
+#include "avionics-fixed/stl_lateral_cells.def"
+#include "avionics-fixed/stl_speed_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY
 #undef STL_CELL

@@ -1,7 +1,8 @@
 #pragma once
-// The STOLAND avionics common block, COMMON /STL/ IA(1400) of Fig. 2.3: one 18-bit word per cell,
-// cells numbered from 1 as in the FORTRAN and Appendix B-3. Its one definition is the pair of
-// X-macro tables stl_cells.def (Appendix B) and stl_routine_cells.def (cells the routines add); from
+// The STOLAND avionics common block, COMMON /STL/ IA(1400) of Fig. 2.3 extended to IA(1600) for the
+// autopilot's cells (docs/stl.md): one 18-bit word per cell, cells numbered from 1 as in the FORTRAN
+// and Appendix B-3. Its one definition is the X-macro tables stl_cells.def (Appendix B),
+// stl_routine_cells.def and the stl_<area>_cells.def of the autopilot areas (cells the routines add); from
 // them come the typed NEWFI cells below, the runtime table (`table()`, `sharp stl`) and the 1819A
 // include the listings assemble with (docs/stl.md).
 #include <array>
@@ -16,7 +17,7 @@
 
 namespace sharp::stl {
 
-inline constexpr std::size_t kCells = 1400;
+inline constexpr std::size_t kCells = 1600;
 using StlCommon = std::array<word::Word, kCells>;
 
 // The quantity a cell, array or alias descriptor holds: quantity_t<IPHCOM> is deg x 360.
@@ -47,6 +48,10 @@ consteval int aliased(const fixed::CellArray<Q, N>& target, int index) {
   inline constexpr fixed::Cell<quantity_t<TARGET>> NAME{#NAME, detail::aliased(TARGET, INDEX)};
 #include "avionics-fixed/stl_cells.def"
 #include "avionics-fixed/stl_routine_cells.def"
+#include "avionics-fixed/stl_modes_cells.def"
+#include "avionics-fixed/stl_vertical_cells.def"
+#include "avionics-fixed/stl_lateral_cells.def"
+#include "avionics-fixed/stl_speed_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY
 #undef STL_CELL

@@ -16,7 +16,7 @@ TEST_CASE("sharp stl prints the table") {
   const Run r = s.sharp("stl");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK_THAT(r.out, Contains("COMMON /STL/ IA(1400):"));
+  CHECK_THAT(r.out, Contains("COMMON /STL/ IA(1600):"));
   CHECK_THAT(r.out, Contains("CELL       NAME                 LABEL    ADDRESS SCALE      UNIT      DESCRIPTION\n"));
   CHECK_THAT(r.out, Contains("220        IPHCOM               PHICOM   012003  360        deg       Roll command\n"));
   CHECK_THAT(r.out, Contains("534        IDZG5=IDZG(5)        DZG5     011161  360        deg"));
@@ -30,7 +30,7 @@ TEST_CASE("sharp stl --json gives every cell and alias with its scale and addres
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["block"] == "STL");
-  CHECK(j["size"] == 1400);
+  CHECK(j["size"] == 1600);
   CHECK(j["plan"]["first"] == "000100");
   CHECK(j["cells"].size() == sharp::stl::table().cells().size());
   CHECK(j["aliases"].size() == sharp::stl::table().aliases().size());

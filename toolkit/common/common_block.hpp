@@ -58,7 +58,7 @@ struct AddressPlan {
 
 // How the block is declared and where its description comes from, for the generated include.
 struct Declaration {
-  std::string array = "IA";  // COMMON /STL/ IA(1400): the FORTRAN array that indexes the cells
+  std::string array = "IA";  // COMMON /STL/ IA(1600): the FORTRAN array that indexes the cells
   std::string origin;        // what generated the include and from what: header lines ('\n' apart)
 };
 

@@ -36,6 +36,7 @@ SHARP_FIXED_UNIT(deg_per_s, "deg/s");
 SHARP_FIXED_UNIT(rad_per_s, "rad/s");
 SHARP_FIXED_UNIT(ft_per_s, "ft/s");
 SHARP_FIXED_UNIT(ft_per_s2, "ft/s^2");
+SHARP_FIXED_UNIT(kt, "kt");
 
 #undef SHARP_FIXED_UNIT
 

@@ -1,0 +1,42 @@
+#pragma once
+// What the registration of the STOLAND routines shares (program.cpp and the program_<area>.cpp of
+// each autopilot area): a routine's spec from its three forms, and an area's routines with their
+// place in STLEXC's frame and their BLOCK DATA.
+
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "harness/routine.hpp"
+
+namespace sharp::stoland {
+
+inline constexpr double kDiscrete = -1;  // a discrete draws -1 or 0
+
+// Where a routine's three forms are, for the reports.
+struct Files {
+  std::string_view float_source, fixed_source, listing;
+};
+
+// A routine's spec without its cells, which the caller adds.
+harness::RoutineSpec spec(std::string_view name, std::string_view description,
+                          void (*floating)(harness::FloatBlock), harness::FixedForm fixed, const Files& files);
+
+// One area of the autopilot (docs/autopilot.md): its routines, the names of those STLEXC calls in
+// the order it calls them, and the BLOCK DATA of its gains (cell number -> value in physical units).
+struct Area {
+  std::vector<harness::RoutineSpec> routines;
+  std::vector<std::string_view> frame;
+  std::vector<std::pair<int, double>> block_data;
+};
+
+// Called after ENGAGE: MODEIL and APEXEC (program_modes.cpp).
+Area modes_area();
+// Called after APEXEC, before PITATT: altitude, flight-path angle, go-around pitch (program_vertical.cpp).
+Area vertical_area();
+// Called after the vertical modes, before PITATT: heading hold and select (program_lateral.cpp).
+Area lateral_area();
+// Called after RYSAS: the autothrottle, its servo loop and the flaps (program_speed.cpp).
+Area speed_area();
+
+}  // namespace sharp::stoland
