@@ -84,6 +84,7 @@ struct AvionicsSignals {
   double throttle_rate_dps = 0;                                     // ITHRTE
   double baro_altitude_ft = 0;                                      // IZCG (with IABIAS)
   double x_ft = 0, y_ft = 0, height_ft = 0;                         // IXCG, IYCG, IHCG
+  double climb_rate_fps = 0, ground_speed_fps = 0;                  // IHDTCM, IVGND (inertial)
   double runway_altitude_ft = 0;                                    // IRNALT
   bool throttle_not_min = false, throttle_not_max = false;          // IDS45, IDS411
   bool flap_in_position = false;                                    // IFLAP

@@ -57,6 +57,7 @@ wind_kt = 15
 [interface]
 delay_in_frames = 1
 delay_out_frames = 2
+flaps = "avionics"
 
 [stl]
 IDS07 = -1
@@ -69,6 +70,11 @@ set = { ITHTCM = 2.0 }
 [[event]]
 time_s = 1
 set = { IPHCOM = 10.0, IDS06 = -1 }
+
+[[event]]
+cycle = 41
+press = [6, 9]
+set = { IATENG = 3 }
 
 [configs]
 fixed = "fixed"
@@ -86,10 +92,18 @@ trajectory = { theta = 0.05 }
   CHECK(s.interface.delay_out_frames == 2);
   REQUIRE(s.cells.size() == 2);
   CHECK(s.cells[1].cell == "IZG(5)");
-  CHECK(s.cells[1].pos.line == 18);
-  REQUIRE(s.events.size() == 2);
+  CHECK(s.cells[1].pos.line == 19);
+  CHECK(s.interface.flaps == FlapCommand::avionics);
+  REQUIRE(s.events.size() == 3);
   CHECK(s.events[0].time_s == 1);  // in time order
   CHECK(s.events[0].set.size() == 2);
+  CHECK(s.events[1].cycle == 41);  // the 41st operate frame, 2 s after the first
+  CHECK(s.events[1].time_s == Approx(2.0));
+  REQUIRE(s.events[1].set.size() == 3);
+  CHECK(s.events[1].set[0].cell == "IATENG");
+  CHECK(s.events[1].set[1].cell == "ID(7)");  // mode 6, altitude hold
+  CHECK(s.events[1].set[2].cell == "ID(10)");
+  CHECK(s.events[1].set[2].value == -1);
   REQUIRE(s.configs.size() == 2);
   CHECK(s.configs[1].form_of("LATINT") == Form::emulated);
   CHECK(s.configs[1].form_of("INTEGC") == Form::floating);
@@ -111,8 +125,17 @@ TEST_CASE("scenario faults name the file, line and column", "[scenario]") {
   CHECK(fault(std::string(kMinimal) + "[configs]\nx = \"2000\"\n").find("s.toml:8:5: unknown form '2000'") !=
         std::string::npos);
   CHECK(fault(std::string(kMinimal) + "[interface]\ndelay_in_frames = -1\n").find("at least 0") != std::string::npos);
-  CHECK(fault(std::string(kMinimal) + "[[event]]\nset = { IDS07 = -1 }\n").find("an event needs time_s") !=
+  CHECK(fault(std::string(kMinimal) + "[[event]]\nset = { IDS07 = -1 }\n").find("an event needs time_s or cycle") !=
         std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[[event]]\ntime_s = 1\ncycle = 3\npress = [6]\n")
+            .find("s.toml:9:9: an event has time_s or cycle, not both") != std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[[event]]\ncycle = 0\npress = [6]\n").find("'cycle' must be at least 1") !=
+        std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[[event]]\ncycle = 2\npress = [6, 16]\n")
+            .find("s.toml:9:13: a mode number is an integer 0..15") != std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[[event]]\ncycle = 2\n").find("needs set = { CELL = value, ... } or press") !=
+        std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[interface]\nflaps = \"up\"\n").find("flaps is held") != std::string::npos);
   CHECK(fault(std::string("flying = \"nobody\"\n") + kMinimal).find("flying names no configuration") !=
         std::string::npos);
   CHECK(fault("duration_s = 3\n").find("s.toml:1:1: a scenario needs a [trim] table") != std::string::npos);

@@ -19,6 +19,9 @@ InterfaceSignals level_flight() {
   InterfaceSignals s;
   s.aircraft.x_ft = -30000;
   s.aircraft.height_ft = 2160;
+  s.aircraft.calibrated_airspeed_kt = 69.8;
+  s.aircraft.climb_rate_fps = -0.5;
+  s.aircraft.ground_speed_fps = 117.8;
   s.sensors.euler_rad = {0.0, aircraft::rad(-3.95), 0.0};
   s.sensors.euler_rates_rps = {0.0, 0.01, 0.0};
   s.sensors.accel_body_fps2 = {0.0, 0.0, -aircraft::kGravityFps2};
@@ -38,14 +41,26 @@ TEST_CASE("UTIL2 writes the B-1 cells at their scales", "[util2]") {
   CHECK(avionics.word(stl::IACCZB.number).value() == -250);   // -1 g at 1000/4g
   CHECK(avionics.word(stl::ITHDOT.number).value() == 206);    // 0.01 rad/s x 20626.5
   CHECK(avionics.word(stl::IMODE.number).value() == 1);
+  CHECK(avionics.word(stl::ICAS.number).value() == 6980);     // INPUT's pickups: 100 per kt
+  CHECK(avionics.word(stl::IHDTCM.number).value() == -50);    // 100 per ft/s
+  CHECK(avionics.word(stl::IVGND.number).value() == 11780);
   CHECK(avionics.overflows().empty());
   const auto names = [](const std::vector<Util2::Channel>& c) {
     std::vector<std::string> n;
     for (const auto& ch : c) n.push_back(ch.name);
     return n;
   };
-  CHECK(names(util2.outputs()) == std::vector<std::string>{"IDELCS", "IDLACS", "IDLRCS", "IDLTQC"});
-  CHECK(util2.inputs().size() == 21);
+  CHECK(names(util2.outputs()) == std::vector<std::string>{"IDELCS", "IDLACS", "IDLRCS", "IDLTQC", "IDLFCS"});
+  CHECK(util2.inputs().size() == 24);
+}
+
+TEST_CASE("the flaps follow IDLFCS only when the scenario couples them to the avionics", "[util2]") {
+  Avionics avionics(stoland::program(), Configuration::uniform(Form::fixed), nullptr);
+  avionics.set(stl::IDLFCS.number, 25.0);
+  aircraft::ControlCommands base;
+  base.flap_deg = 40;
+  CHECK(Util2(stl::table(), {}).receive(avionics, base).flap_deg == 40);  // held, as the report's runs
+  CHECK(Util2(stl::table(), {.flaps = FlapCommand::avionics}).receive(avionics, base).flap_deg == Approx(25.0));
 }
 
 TEST_CASE("UTIL2 delays each direction by whole frames", "[util2]") {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -123,12 +124,46 @@ void read_environment(const Reader& r, const toml::table& t, EnvironmentChoice& 
 }
 
 void read_interface(const Reader& r, const toml::table& t, InterfaceConfig& c) {
-  r.keys(t, {"delay_in_frames", "delay_out_frames"}, "[interface]");
+  r.keys(t, {"delay_in_frames", "delay_out_frames", "flaps"}, "[interface]");
+  if (const auto f = r.string(t, "flaps")) {
+    if (*f == "held") c.flaps = FlapCommand::held;
+    else if (*f == "avionics") c.flaps = FlapCommand::avionics;
+    else r.fail(*t.get("flaps"), "flaps is held (the trim's setting, as the report's runs) or avionics (IDLFCS)");
+  }
   std::int64_t in = c.delay_in_frames, out = c.delay_out_frames;
   r.integer(t, "delay_in_frames", 0, in);
   r.integer(t, "delay_out_frames", 0, out);
   c.delay_in_frames = static_cast<int>(in);
   c.delay_out_frames = static_cast<int>(out);
+}
+
+// time_s, or cycle: the operate frame N (1 the first), applied at (N - 1) frames.
+void read_when(const Reader& r, const toml::node& item, const toml::table& t, Event& e) {
+  const toml::node* time = t.get("time_s");
+  const toml::node* cycle = t.get("cycle");
+  if (time && cycle) r.fail(*cycle, "an event has time_s or cycle, not both");
+  if (time) {
+    e.time_s = r.number(*time, "time_s");
+    if (e.time_s < 0) r.fail(*time, "time_s is 0 or more");
+    return;
+  }
+  if (!cycle) r.fail(item, "an event needs time_s or cycle");
+  std::int64_t n = 1;
+  r.integer(t, "cycle", 1, n);
+  if (n > std::numeric_limits<int>::max()) r.fail(*cycle, "cycle is too large");
+  e.cycle = static_cast<int>(n);
+  e.time_s = static_cast<double>(n - 1) * aircraft::kCycleSeconds;
+}
+
+// Mode n's button is ID(n + 1) (Appendix B-3): modes 0..15.
+void read_presses(const Reader& r, const toml::node& node, std::vector<CellValue>& set) {
+  const toml::array* modes = node.as_array();
+  if (!modes || modes->empty()) r.fail(node, "press is a list of mode numbers: press = [6, 9]");
+  for (const toml::node& m : *modes) {
+    const auto n = m.value_exact<std::int64_t>();
+    if (!n || *n < 0 || *n > 15) r.fail(m, "a mode number is an integer 0..15 (mode n is the button ID(n+1))");
+    set.push_back({fmt::format("ID({})", *n + 1), -1.0, r.pos(m)});
+  }
 }
 
 std::vector<Event> read_events(const Reader& r, const toml::node& node) {
@@ -138,15 +173,12 @@ std::vector<Event> read_events(const Reader& r, const toml::node& node) {
   for (const toml::node& item : *list) {
     const toml::table* t = item.as_table();
     if (!t) r.fail(item, "each [[event]] is a table");
-    r.keys(*t, {"time_s", "set"}, "[[event]]");
+    r.keys(*t, {"time_s", "cycle", "set", "press"}, "[[event]]");
     Event e;
-    const toml::node* time = t->get("time_s");
-    if (!time) r.fail(item, "an event needs time_s");
-    e.time_s = r.number(*time, "time_s");
-    if (e.time_s < 0) r.fail(*time, "time_s is 0 or more");
-    const toml::table* set = r.table(*t, "set");
-    if (!set || set->empty()) r.fail(item, "an event needs set = { CELL = value, ... }");
-    e.set = r.cells(*set);
+    read_when(r, item, *t, e);
+    if (const toml::table* set = r.table(*t, "set")) e.set = r.cells(*set);
+    if (const toml::node* press = t->get("press")) read_presses(r, *press, e.set);
+    if (e.set.empty()) r.fail(item, "an event needs set = { CELL = value, ... } or press = [mode, ...]");
     events.push_back(std::move(e));
   }
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.time_s < b.time_s; });

@@ -29,8 +29,12 @@ struct CellValue {
   SourcePos pos;     // where the scenario says it
 };
 
+// Applied before the avionics run of the operate frame at time_s; `cycle = N` in the file is the
+// report's iteration number (N = 1 the first operate frame, at 0 s), kept for the print-outs.
+// `press = [n, ...]` presses the mode buttons of modes n (ID(n+1) = -1), as IMDSWT does.
 struct Event {
   double time_s = 0;
+  std::optional<int> cycle;
   std::vector<CellValue> set;
 };
 

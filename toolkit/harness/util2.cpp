@@ -44,18 +44,20 @@ struct ChannelSpec {
 };
 
 // Appendix B-1, "Parameters Transferred from A/C Model (8400) to 1819A", in this order.
-constexpr std::array<ChannelSpec, 21> kInputs{{
+constexpr std::array<ChannelSpec, 24> kInputs{{
     {"IACCXB", "ft/s^2"}, {"IACCYB", "ft/s^2"}, {"IACCZB", "ft/s^2"}, {"ITHETA", "deg"},
     {"IPSI", "deg"},      {"IPHI", "deg"},      {"IDLFLP", "deg"},    {"ITHRTE", "deg/s"},
     {"ITHDOT", "rad/s"},  {"IPHDOT", "rad/s"},  {"IPSDOT", "rad/s"},  {"IPSIA", "deg"},
     {"IZCG", "ft"},       {"IYCG", "ft"},       {"IHCG", "ft"},       {"IXCG", "ft"},
     {"IRNALT", "ft"},     {"IDS45", "discrete"}, {"IDS23", "discrete"}, {"IDS411", "discrete"},
     {"IMODE", "discrete"},
+    // INPUT's pickups from BASIC (docs/harness.md, "UTIL2").
+    {"ICAS", "kt"},       {"IHDTCM", "ft/s"},   {"IVGND", "ft/s"},
 }};
 
-// "Parameters Transferred from 1819A to A/C Model (8400)".
-constexpr std::array<ChannelSpec, 4> kOutputs{{
-    {"IDELCS", "deg"}, {"IDLACS", "deg"}, {"IDLRCS", "deg"}, {"IDLTQC", "deg/s"},
+// "Parameters Transferred from 1819A to A/C Model (8400)", and the flap command.
+constexpr std::array<ChannelSpec, 5> kOutputs{{
+    {"IDELCS", "deg"}, {"IDLACS", "deg"}, {"IDLRCS", "deg"}, {"IDLTQC", "deg/s"}, {"IDLFCS", "deg"},
 }};
 
 // A true discrete is -1, as the report's buttons are (section 4.2).
@@ -95,6 +97,7 @@ std::span<const double> DelayLine::out() const {
 Util2::Util2(const common::CommonBlock& block, InterfaceConfig config)
     : inputs_(resolve(block, kInputs, true)),
       outputs_(resolve(block, kOutputs, false)),
+      flaps_(config.flaps),
       in_(config.delay_in_frames, kInputs.size()),
       out_(config.delay_out_frames, kOutputs.size()) {}
 
@@ -123,6 +126,9 @@ void Util2::send(const InterfaceSignals& s, Avionics& avionics) {
       discrete(a.flap_in_position),
       discrete(a.throttle_not_max),
       s.operate ? 1.0 : -1.0,
+      a.calibrated_airspeed_kt,
+      a.climb_rate_fps,
+      a.ground_speed_fps,
   };
   std::array<double, kInputs.size()> scaled;
   for (std::size_t i = 0; i < raw.size(); ++i) scaled[i] = raw[i] * inputs_[i].factor;
@@ -141,6 +147,7 @@ aircraft::ControlCommands Util2::receive(const Avionics& avionics, const aircraf
   c.aileron_deg = d[1];
   c.rudder_deg = d[2];
   c.throttle_rate_dps = d[3];
+  if (flaps_ == FlapCommand::avionics) c.flap_deg = d[4];
   return c;
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 // UTIL2, the aircraft/avionics interface (report section 3.3, Appendix B-1): each frame the 8400
 // side's signals go to the 1819A's STL cells with the B-1 scale factors, with the IC/operate
-// discrete IMODE, and the four commands come back (IDELCS, IDLACS, IDLRCS, IDLTQC). Each direction
-// can be delayed by whole frames: none by default, as in the report's 360 version; the real-time
-// STOLAND had a transmission delay (section 5.2 (3)).
+// discrete IMODE, and the four commands come back (IDELCS, IDLACS, IDLRCS, IDLTQC). INPUT's pickups
+// from BASIC (section 3.3: airspeed; the altitude rate and ground speed until the navigation filter
+// estimates them) travel with them. The flap command IDLFCS reaches the aircraft when the scenario
+// couples the flap servo to the avionics; the report's runs hold the flaps. Each direction can be
+// delayed by whole frames: none by default, as in the report's 360 version; the real-time STOLAND
+// had a transmission delay (section 5.2 (3)).
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -14,9 +18,14 @@
 
 namespace sharp::harness {
 
+// Who commands the flaps: the scenario's trim setting, held (the report's runs), or the avionics'
+// flap routine through IDLFCS.
+enum class FlapCommand : std::uint8_t { held, avionics };
+
 struct InterfaceConfig {
   int delay_in_frames = 0;   // 8400 -> 1819A
   int delay_out_frames = 0;  // 1819A -> 8400
+  FlapCommand flaps = FlapCommand::held;
 };
 
 // What UTIL2 reads each frame: the aircraft's signals and, where the environment has sensors, what
@@ -49,8 +58,8 @@ class Util2 {
 
   // 8400 -> 1819A: writes this frame's inputs (those of `delay_in_frames` frames ago).
   void send(const InterfaceSignals& signals, Avionics& avionics);
-  // 1819A -> 8400: the surface and throttle-rate commands (those of `delay_out_frames` frames ago);
-  // the flap command and brakes come from `base`.
+  // 1819A -> 8400: the surface and throttle-rate commands (those of `delay_out_frames` frames ago),
+  // and the flap command if the avionics have it; the rest comes from `base`.
   aircraft::ControlCommands receive(const Avionics& avionics, const aircraft::ControlCommands& base);
 
   struct Channel {
@@ -64,6 +73,7 @@ class Util2 {
  private:
   std::vector<Channel> inputs_;
   std::vector<Channel> outputs_;
+  FlapCommand flaps_;
   DelayLine in_;
   DelayLine out_;
 };
