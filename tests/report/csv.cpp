@@ -52,8 +52,8 @@ TEST_CASE("the other tables are written one row per entry") {
   const auto overflows = lines(read_file(scratch.path("overflows.csv")));
   REQUIRE(overflows.size() == 4);
   CHECK(overflows[0] ==
-        "config,source,routine,cell,where,first_time_s,count,operation,description,explained");
-  CHECK(overflows[3] == "1819,emulator,INTEGC,IDZG5,avionics-1819/integc.s:31,2.5,1,add,ADD overflow,");
+        "config,run,source,routine,cell,where,first_time_s,count,operation,description,explained");
+  CHECK(overflows[3] == "1819,lockstep,emulator,INTEGC,IDZG5,avionics-1819/integc.s:31,2.5,1,add,ADD overflow,");
   const auto core = lines(read_file(scratch.path("core.csv")));
   REQUIRE(core.size() == 6);
   CHECK(core[0] == "record,bank,name,entry,code,constant,data,common,words,bank_words");

@@ -69,11 +69,11 @@ TEST_CASE("overflows are grouped by configuration, source, routine and cell, une
   const auto title = line_with(all, {"Overflows: 6 at 3 sites in 2 groups, 1 unexplained"});
   REQUIRE(title + 4 < all.size());
   CHECK(all[title + 3] ==
-        "  1819    emulator  INTEGC   IDZG5       1       2.50  add              avionics-1819/integc.s:31   "
-        "  UNEXPLAINED");
+        "  1819 (lockstep)  emulator  INTEGC   IDZG5       1       2.50  add              "
+        "avionics-1819/integc.s:31     UNEXPLAINED");
   // The two LATINT sites: counts added, the earliest site's time and place, both operations.
   CHECK(all[title + 4] ==
-        "  fixed   newfi     LATINT   IPHCOM      5       0.75  add, shift_left  "
+        "  fixed            newfi     LATINT   IPHCOM      5       0.75  add, shift_left  "
         "avionics-fixed/latint.hpp:54  explained [1]");
   CHECK(all[title + 5] == "  [1] limited in the next statement");
 }

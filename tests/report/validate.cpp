@@ -112,6 +112,9 @@ TEST_CASE("references to configurations and banks must resolve") {
         "invalid report document: /overflows/0/config: \"fixd\" is not one of the configurations (float, "
         "fixed, 1819)");
   doc = sample_document();
+  doc["overflows"][1]["run"] = "fixed (lockstep)";
+  CHECK(refusal(doc) == "invalid report document: /overflows/1/run: run is \"independent\" or \"lockstep\"");
+  doc = sample_document();
   doc["divergence"][2]["b"] = "1819A";
   CHECK(refusal(doc).find("/divergence/2/b: \"1819A\" is not one of the configurations") !=
         std::string::npos);

@@ -145,11 +145,11 @@ json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, j
   return out;
 }
 
-void add_overflows(const RunResult& r, const std::vector<ConfigRun>& set, std::string_view suffix, json& out,
+void add_overflows(const RunResult& r, const std::vector<ConfigRun>& set, std::string_view run, json& out,
                    json& failures) {
   const double ic = static_cast<double>(r.scenario->ic_frames);
   for (const ConfigRun& c : set) {
-    const std::string config = c.name + std::string(suffix);
+    const std::string& config = c.name;
     using Key = std::tuple<std::string, std::string, std::string, std::string, std::string>;
     struct Group {
       std::uint64_t count = 0;
@@ -167,6 +167,7 @@ void add_overflows(const RunResult& r, const std::vector<ConfigRun>& set, std::s
     for (const auto& [key, g] : groups) {
       const auto& [source, routine, cell, where, operation] = key;
       out.push_back({{"config", config},
+                     {"run", run},
                      {"source", source},
                      {"routine", routine},
                      {"cell", cell},
@@ -178,14 +179,16 @@ void add_overflows(const RunResult& r, const std::vector<ConfigRun>& set, std::s
                      {"explained", nullptr}});
     }
     if (const std::uint64_t n = c.avionics->overflow_count())
-      failures.push_back(fmt::format("{}: {} unexplained overflow{}", config, n, n == 1 ? "" : "s"));
+      failures.push_back(fmt::format("{} ({}): {} unexplained overflow{}", config, run, n, n == 1 ? "" : "s"));
   }
 }
 
 json overflows(const RunResult& r, json& failures) {
   json out = json::array();
-  add_overflows(r, r.configs, "", out, failures);
-  add_overflows(r, r.lockstep, " (lockstep)", out, failures);
+  // The configurations' own runs; in mode both, the lockstep set too.
+  const bool lockstep = r.scenario->mode == CompareMode::lockstep;
+  add_overflows(r, r.configs, lockstep ? "lockstep" : "independent", out, failures);
+  add_overflows(r, r.lockstep, "lockstep", out, failures);
   return out;
 }
 

@@ -72,10 +72,10 @@ std::string trajectory_divergence_csv(const Document& d) {
 }
 
 std::string overflows_csv(const Document& d) {
-  Csv csv({"config", "source", "routine", "cell", "where", "first_time_s", "count", "operation",
+  Csv csv({"config", "run", "source", "routine", "cell", "where", "first_time_s", "count", "operation",
            "description", "explained"});
   for (const auto& o : d.overflows)
-    csv.row(o.config, o.source, o.routine, o.cell, o.where, o.first_time_s, o.count, o.operation,
+    csv.row(o.config, o.run, o.source, o.routine, o.cell, o.where, o.first_time_s, o.count, o.operation,
             o.description, o.explained);
   return std::move(csv.text());
 }

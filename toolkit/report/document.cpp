@@ -268,6 +268,8 @@ TrajectoryDivergence read_trajectory_divergence(const Field& f, const ConfigName
 Overflow read_overflow(const Field& f, const ConfigNames& names) {
   Overflow o;
   o.config = names.read(f["config"]);
+  o.run = f["run"].string();
+  if (o.run != "independent" && o.run != "lockstep") f["run"].fail("run is \"independent\" or \"lockstep\"");
   o.source = f["source"].string();
   o.routine = optional_string(f["routine"]);
   o.cell = optional_string(f["cell"]);

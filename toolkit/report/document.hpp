@@ -72,6 +72,7 @@ struct TrajectoryDivergence {
 // One traced overflow site (NEWFI or emulator) with how often it fired.
 struct Overflow {
   std::string config;
+  std::string run;  // "independent" (its own aircraft) or "lockstep"
   std::string source;
   std::optional<std::string> routine;
   std::optional<std::string> cell;

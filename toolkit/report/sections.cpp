@@ -13,6 +13,9 @@
 namespace sharp::report {
 namespace {
 
+// A configuration's overflows in its own flight go by its name; those of the lockstep set are marked.
+std::string run_label(const Overflow& o) { return o.run == "lockstep" ? o.config + " (lockstep)" : o.config; }
+
 std::string text_or_dash(const std::optional<std::string>& s) { return s ? *s : "-"; }
 std::string count(std::int64_t n) { return std::to_string(n); }
 std::string lsb(double x) { return fixed(x, 2); }
@@ -195,7 +198,7 @@ std::vector<OverflowGroup> overflow_groups(const Document& d) {
   using Key = std::tuple<std::string, std::string, std::optional<std::string>, std::optional<std::string>>;
   std::vector<std::pair<Key, OverflowGroup>> groups;
   for (const auto& o : d.overflows) {
-    const Key key{o.config, o.source, o.routine, o.cell};
+    const Key key{run_label(o), o.source, o.routine, o.cell};
     auto it = std::find_if(groups.begin(), groups.end(), [&](const auto& g) { return g.first == key; });
     if (it == groups.end()) {
       it = groups.insert(groups.end(), {key, OverflowGroup{}});
@@ -238,7 +241,7 @@ Table overflow_group_table(const Document& d, const std::vector<OverflowGroup>& 
     std::string status = g.explained ? "explained" : "UNEXPLAINED";
     for (const auto& e : g.explanations) status.append(" ").append(t.note(e));
     const auto& o = *g.first;
-    t.add({o.config, o.source, text_or_dash(o.routine), text_or_dash(o.cell), count(g.count),
+    t.add({run_label(o), o.source, text_or_dash(o.routine), text_or_dash(o.cell), count(g.count),
            clock(o.first_time_s), fmt::format("{}", fmt::join(g.operations, ", ")), text_or_dash(o.where),
            status},
           !g.explained);
@@ -259,7 +262,7 @@ Table overflow_site_table(const Document& d) {
            {"description"},
            {"explained"}});
   for (const auto& o : d.overflows)
-    t.add({o.config, o.source, text_or_dash(o.routine), text_or_dash(o.cell), text_or_dash(o.where),
+    t.add({run_label(o), o.source, text_or_dash(o.routine), text_or_dash(o.cell), text_or_dash(o.where),
            clock(o.first_time_s), count(o.count), o.operation, o.description,
            o.explained ? *o.explained : "NO"},
           !o.explained);
