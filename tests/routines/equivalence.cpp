@@ -1,7 +1,8 @@
 // Every routine of stoland::program() alone, on random vectors drawn from its cells' intervals and
 // on the ends of each interval: the fixed form and the listing agree to the bit on the whole STL
 // block (outside a documented exception); the fixed form records no overflow; the float form, run
-// on the same words' physical values, is within the stated LSBs of the fixed form.
+// on the same words' physical values, is within the stated LSBs of the fixed form (the routine's
+// declared tolerance of a cell, or the default of a single call).
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -29,6 +30,17 @@ double tolerance_lsb(std::string_view routine) {
                                                              {"LATINT", 1}, {"PITSAS", 2}, {"RYSAS", 2}};
   const auto it = kTolerance.find(routine);
   return it == kTolerance.end() ? 0 : it->second;
+}
+
+// The routine's own tolerance of a cell, where it declares one (a state that carries a rounding
+// from call to call, a filter's gain on a truncated input), else the default of a single call.
+double tolerance_lsb(const harness::RoutineSpec& r, int cell) {
+  double lsb = tolerance_lsb(r.name);
+  for (const harness::Tolerance& t : r.tolerances) {
+    const common::CellSpec* named = program().block->find(t.cell);
+    if (named && named->cell == cell) lsb = std::max(lsb, t.lsb);
+  }
+  return lsb;
 }
 
 // A documented exception of the routine for this pair of forms names the cell and holds on the block
@@ -65,7 +77,7 @@ void check_float_against_fixed(const harness::RoutineSpec& r, const Block& in) {
     const double lsb = program().block->covering(cell)->lsb();
     const double value = floating[static_cast<std::size_t>(cell) - 1];
     const double difference = std::abs(value - physical(fixed, cell));
-    if (difference <= (tolerance_lsb(r.name) + 1e-6) * lsb) continue;  // 1e-6: the doubles' own rounding
+    if (difference <= (tolerance_lsb(r, cell) + 1e-6) * lsb) continue;  // 1e-6: the doubles' own rounding
     INFO(fmt::format("{}: cell {} float {} fixed {} ({} LSB)", r.name, cell, value, physical(fixed, cell),
                      difference / lsb));
     CHECK(explained(r, harness::Form::floating, harness::Form::fixed, cell, float_words));
