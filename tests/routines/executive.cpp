@@ -20,15 +20,17 @@ namespace cell = sharp::stl;
 namespace {
 
 // The routines STLEXC itself calls, in order, from the emulator's history: each run of instructions
-// of one routine, LIMIT (which the routines call) and STLEXC's own words left out.
+// of one routine of the frame; the subroutines the routines call (LIMIT, a law two modes share) and
+// STLEXC's own words left out.
 std::vector<std::string> entered(Emulated& emulated, const Block& in) {
+  const auto& frame = program().frame;
   emu::Machine& m = emulated.machine();
   m.set_history(1 << 14);
   emulated.call("STLEXC", in);
   std::vector<std::string> names;
   for (const emu::HistoryEntry& e : m.history(m.history_capacity())) {
     const std::string& name = m.routine_name(e.address);
-    if (name == "STLEXC" || name == "LIMIT") continue;
+    if (std::find(frame.begin(), frame.end(), name) == frame.end()) continue;
     if (names.empty() || names.back() != name) names.push_back(name);
   }
   m.set_history(0);
