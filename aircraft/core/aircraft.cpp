@@ -238,8 +238,9 @@ AvionicsSignals Aircraft::signals() const {
   s.x_ft = b.x[0];
   s.y_ft = b.x[1];
   s.height_ft = -b.x[2];
-  s.climb_rate_fps = -b.velocity()[2];
-  s.ground_speed_fps = b.velocity().head<2>().norm();
+  const Eigen::Vector3d velocity_runway = b.attitude() * Eigen::Vector3d(b.velocity());
+  s.climb_rate_fps = -velocity_runway.z();
+  s.ground_speed_fps = velocity_runway.head<2>().norm();
   s.runway_altitude_ft = model_.config().runway_elevation_ft;
   s.throttle_not_min = throttle_not_min(c, state_.controls);
   s.throttle_not_max = throttle_not_max(c, state_.controls);

@@ -188,6 +188,9 @@ TEST_CASE("Kinematics and the avionics signals describe the state", "[simulation
   CHECK(s.flap_in_position);
   CHECK(s.theta_dot_rps == Approx(k.rates_rps.y()).margin(1e-3));
   CHECK(s.calibrated_airspeed_kt == Approx(s.equivalent_airspeed_kt).margin(0.2));
+  // INPUT's inertial pickups, in runway axes: the -6 degree path's sink and its horizontal speed.
+  CHECK(s.climb_rate_fps == Approx(-t.true_airspeed_fps * std::sin(rad(6))).margin(0.5));
+  CHECK(s.ground_speed_fps == Approx(t.true_airspeed_fps * std::cos(rad(6))).margin(0.5));
   CHECK(s.mach == Approx(s.true_airspeed_kt * kFpsPerKt / standard_atmosphere(s.height_ft + 100).speed_of_sound_fps));
   // A sudden 10 ft/s headwind: more airspeed, more lift (a load-factor rise), same inertial speed.
   Aircraft gusted(config, t.state);
