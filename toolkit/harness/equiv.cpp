@@ -97,6 +97,14 @@ class Checker {
   const Avionics& avionics(Form f) const { return trials_.at(f)->avionics(); }
   const std::vector<int>& written() const { return written_; }
 
+  // Float against fixed in `cell`: the routine's declared tolerance where it is larger than the default.
+  double tolerance_lsb(int cell, double default_lsb) const {
+    double lsb = default_lsb;
+    for (const Tolerance& t : routine_.tolerances)
+      if (find_cell(*program_.block, t.cell) == cell) lsb = std::max(lsb, t.lsb);
+    return lsb;
+  }
+
   // The exception that explains fixed and 1819A differing in `cell` after the fixed form's run.
   const Exception* explained(int cell, const Outcome& fixed_outcome, const InputVector& v) const {
     std::vector<word::Word> after(program_.block->size());
@@ -266,13 +274,16 @@ json check_routine(const Program& p, const RoutineSpec& r, const EquivOptions& o
     }
     if (out.count(Form::fixed) && out.count(Form::floating)) {
       double worst = 0;
+      bool within = true;
       for (int c : checker.written()) {
         const common::CellSpec* spec = block.covering(c);
         const double lsb = spec ? spec->lsb() : 1.0;
-        worst = std::max(worst, std::fabs(out[Form::floating].physical[c] - out[Form::fixed].physical[c]) / lsb);
+        const double d = std::fabs(out[Form::floating].physical[c] - out[Form::fixed].physical[c]) / lsb;
+        worst = std::max(worst, d);
+        within = within && d <= checker.tolerance_lsb(c, o.float_tolerance_lsb);
       }
       max_lsb = std::max(max_lsb, worst);
-      if (worst > o.float_tolerance_lsb) {
+      if (!within) {
         ++beyond;
         failed = true;
       }

@@ -20,7 +20,7 @@ struct EquivOptions {
   std::uint64_t seed = 1975;
   std::vector<Scenario> recorded;  // closed-loop runs (all-fixed) whose frames give input vectors
   std::size_t recorded_per_scenario = 200;
-  double float_tolerance_lsb = 4.0;
+  double float_tolerance_lsb = 4.0;  // per written cell, unless the routine declares a larger one
   std::size_t worst_kept = 3;
 };
 
