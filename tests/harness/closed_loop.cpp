@@ -30,6 +30,8 @@ turbulence = "light"
 [stl]
 IDS07 = -1
 IDS06 = -1
+"ID(7)" = 0
+"ID(10)" = 0
 [[event]]
 time_s = 1.0
 set = { ITHCOM = -1.95 }

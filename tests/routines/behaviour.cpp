@@ -234,6 +234,8 @@ TEST_CASE("INPUT: IMDSWT presses the mode button at the iteration; I.C. counts n
   Block b = block_data();
   set(b, cell::IMODE.number, 1);
   set(b, cell::IHCG.number, 600);
+  set(b, 1307, 0);  // BLOCK DATA presses altitude hold (section 4.3 (8)): released here
+  set(b, 1310, 0);
   const int switches = cell::IMDSWT.first();
   set(b, switches, 6), set(b, switches + 1, 10);  // mode 6, altitude hold, ID(7) cell 1307, at iteration 10
   set(b, switches + 2, 14), set(b, switches + 3, 3);  // mode 14, MLS, ID(15), at iteration 3

@@ -70,6 +70,8 @@ TEST_CASE("STLEXC calls the routines of Program::frame, in its order") {
 TEST_CASE("the listing's STLEXC and the host frame of fixed forms agree to the bit, frame after frame") {
   Emulated emulated;
   Block host = block_data();
+  set(host, cell::ID.first() + 6, 0);  // no default altitude hold (ID(7)) nor heading hold (ID(10)):
+  set(host, cell::ID.first() + 9, 0);  // the attitude commands of frames 80 and 120 are followed
   Block listing = host;
   double longest = 0;
   for (int frame = 0; frame < 200; ++frame) {
