@@ -15,12 +15,24 @@ STLEXC   0'0                STOL EXECUTIVE
          RJP'INTEGC
          RJP'ENGAGE
 3        MODE LOGIC (MODES.S)
+         RJP'MODEIL
+         RJP'APEXEC
 3        VERTICAL MODES (VERTICAL.S)
+         RJP'ALTSEL
+         RJP'ALTHLD
+         RJP'FPAHLD
+         RJP'FPASEL
+         RJP'GOARND
 3        LATERAL MODES (LATERAL.S)
+         RJP'HDGHLD
+         RJP'HDGSEL
          RJP'PITATT
          RJP'ROLATT
          RJP'PITSAS
          RJP'RYSAS
 3        AUTOTHROTTLE AND FLAPS (SPEED.S)
+         RJP'TASS
+         RJP'TASH
+         RJP'FLAPS
          IJP'STLEXC
 3*****

@@ -5,7 +5,8 @@ add_library(sharp_stl stl.cpp)
 target_include_directories(sharp_stl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_stl PUBLIC sharp_common sharp_fixed PRIVATE sharp_options)
 
-add_library(sharp_avionics_fixed latint.cpp limit.cpp integ.cpp clock.cpp engage.cpp input.cpp pitch.cpp roll.cpp)
+add_library(sharp_avionics_fixed latint.cpp limit.cpp integ.cpp clock.cpp engage.cpp modes.cpp input.cpp pitch.cpp roll.cpp vertical.cpp
+  lateral.cpp speed.cpp)
 target_include_directories(sharp_avionics_fixed PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed sharp_stl PRIVATE sharp_options)
 

@@ -1,8 +1,120 @@
-// SCAFFOLD (lead): replaced by the speed area's registration.
+// The speed area of the autopilot (docs/autothrottle.md): the autothrottle's speed law TASS
+// (Fig. 5.3), its servo loop TASH (Fig. 5.4) and the flap routine FLAPS, registered in their three
+// forms, their place in STLEXC's frame (after RYSAS) and their gains as BLOCK DATA.
+#include <string_view>
+#include <vector>
+
 #include "avionics-fixed/registration.hpp"
+#include "avionics-fixed/speed.hpp"
+#include "avionics-float/speed.hpp"
 
 namespace sharp::stoland {
+namespace {
 
-Area speed_area() { return {}; }
+namespace cell = sharp::stl;
+namespace fx = sharp::avionics_fixed;
+namespace fl = sharp::avionics_float;
+using harness::CellRange;
+using harness::cells;
+
+constexpr Files kSpeed{"avionics-float/speed.cpp", "avionics-fixed/speed.hpp", "avionics-1819/speed.s"};
+
+// One element of an array of the common block.
+template <class Array>
+CellRange element(std::string_view name, const Array& array, int index, double low = 0, double high = 0) {
+  return {name, array.first() + index - 1, 1, low, high};
+}
+
+// The fixed form truncates g sin(theta) to the count at 1000 per g and multiplies it by ten into
+// IASDOT's 10000 per g; the float form does not truncate: up to 10 counts, and one of the filter's
+// correction. The command inherits them through the rate gain (IKATD/20984 <= 0.25 count per count).
+constexpr std::string_view kGravityTruncation =
+    "the fixed form truncates g sin(theta) at 1000 per g before the x 10 into IASDOT's 10000 per g: up to 10 "
+    "counts, and 1 of the filter's correction";
+constexpr std::string_view kCommandTruncation =
+    "IASDOT's truncation (11 counts) through the rate gain (<= 0.25 count per count), and the truncated quotients of the three terms: 3 counts seen";
+
+constexpr std::string_view kFilterDrift =
+    "a filter state: its step's RND and IASDOT's truncation (0.5 count a frame) settle over k_V's 2 s (40 frames)";
+constexpr std::string_view kSwitchedIntegralDrift =
+    "an integral of rounded increments (3 sqrt(N/12) counts) whose switch, closed by the sign of IASDOT, can "
+    "close a frame apart where the two forms' IASDOT straddle 0: 150 counts seen in two minutes";
+
+// IATENG from 2 to 5: IAS hold and select, and off on both sides; go-around is a behaviour test.
+harness::RoutineSpec tass() {
+  harness::RoutineSpec r =
+      spec("TASS",
+           "Autothrottle speed law (Fig. 5.3): complementary-filtered airspeed, rate-limited reference, "
+           "switched integral, throttle rate command",
+           &fl::tass, SHARP_FIXED_FORM(fx::tass), kSpeed);
+  r.inputs = {cells(cell::IATENG, 2, 5),      cells(cell::ICAS, 60, 150),    cells(cell::IACCXB, -0.2, 0.2),
+              cells(cell::ITHETA, -15, 15),   cells(cell::IASDSP, 60, 150),  cells(cell::IKVF, 0, 1),
+              cells(cell::IKATP, 0, 2),       cells(cell::IKATD, 0, 5),      cells(cell::IKATI, 0, 0.2),
+              cells(cell::IATIL, 0, 10),      cells(cell::IATRTL, 0, 20),    cells(cell::IATGAR, 0, 30),
+              cells(cell::IASRTL, 0, 0.1),    cells(cell::IVCSW, 0, 10)};
+  r.outputs = {cells(cell::IASDOT), element("IDZC(18)", cell::IDZC, 18), cells(cell::IVCERR),
+               cells(cell::IATSW), cells(cell::IATRC)};
+  // IASREF = IZC(18) holds the reference's counts at 100 per kt.
+  r.state = {cells(cell::IASFLT, 60, 150), cells(cell::IASPSP, 60, 150), cells(cell::IASREF, 6000, 15000),
+             cells(cell::IATINT, -10, 10)};
+  r.tolerances = {{"IASDOT", 13, kGravityTruncation},
+                  {"IASFLT", 40, kFilterDrift},
+                  {"IATINT", 200, kSwitchedIntegralDrift},
+                  {"IATRC", 6, kCommandTruncation}};
+  return r;
+}
+
+harness::RoutineSpec tash() {
+  harness::RoutineSpec r = spec(
+      "TASH", "Autothrottle servo loop (Fig. 5.4): the rate command to the D/A, stopped at the throttle stops",
+      &fl::tash, SHARP_FIXED_FORM(fx::tash), kSpeed);
+  r.inputs = {cells(cell::IATRC, -100, 100), cells(cell::IDS45, kDiscrete, 0), cells(cell::IDS411, kDiscrete, 0)};
+  r.outputs = {cells(cell::IDLTQC)};
+  r.tolerances = {{"IDLTQC", 6, kCommandTruncation}};
+  return r;
+}
+
+harness::RoutineSpec flaps() {
+  harness::RoutineSpec r =
+      spec("FLAPS",
+           "Flap command: hold of the position at engagement, schedule against IASREF with hysteresis, "
+           "go-around setting after positive climb",
+           &fl::flaps, SHARP_FIXED_FORM(fx::flaps), kSpeed);
+  r.inputs = {cells(cell::IAPEN, kDiscrete, 0), cells(cell::IDLFLP, 0, 40),   cells(cell::IPMODE, 15, 17),
+              cells(cell::IHDTCM, -5, 5),       cells(cell::IFLGA, 0, 40),    cells(cell::IASREF, 6000, 16000),
+              cells(cell::IFLSPD, 80, 150),     cells(cell::IFLHYS, 0, 10),   cells(cell::IFLANG, 0, 40)};
+  r.outputs = {cells(cell::IDLFCS)};
+  r.state = {cells(cell::IFLPVL, 0, 40), cells(cell::IFLPSN, kDiscrete, 0), cells(cell::IFLAP1, 1, 4)};
+  return r;
+}
+
+// The gains (gnc-notes C9-C11, tuned on the C-8A model: docs/autothrottle.md).
+std::vector<std::pair<int, double>> speed_block_data() {
+  std::vector<std::pair<int, double>> d = {
+      // SPEED LAW
+      {cell::IKVF.number, 0.5},              // 1/s: a 2 s blend of ICAS and the acceleration
+      {cell::IKATP.number, 0.8},             // (deg/s)/kt
+      {cell::IKATD.number, 6.0},             // (deg/s)/(kt/s), above C10's 2-4: docs/autothrottle.md
+      {cell::IKATI.number, 0.005},           // (deg/s)/(kt s)
+      {cell::IATIL.number, 2.0},             // deg/s
+      {cell::IATRTL.number, 10.0},           // deg/s
+      {cell::IATGAR.number, 20.0},           // deg/s
+      {cell::IASRTL.number, 0.05},           // kt a frame: 1 kt/s
+      {cell::IVCSW.number, 8.1 / 1.68781},   // 8.1 ft/s in kt
+      // FLAPS
+      {cell::IFLHYS.number, 5.0},  // kt
+      {cell::IFLGA.number, 25.0},  // deg
+      {cell::IFLAP1.number, 4.0},  // the STOL stage, flaps 40, until FLAPS follows the reference
+  };
+  constexpr double kBreakpoints[] = {140, 110, 90};  // kt
+  for (int k = 0; k < 3; ++k) d.emplace_back(cell::IFLSPD.first() + k, kBreakpoints[k]);
+  constexpr double kAngles[] = {0, 15, 25, 40};  // deg
+  for (int k = 0; k < 4; ++k) d.emplace_back(cell::IFLANG.first() + k, kAngles[k]);
+  return d;
+}
+
+}  // namespace
+
+Area speed_area() { return {{tass(), tash(), flaps()}, {"TASS", "TASH", "FLAPS"}, speed_block_data()}; }
 
 }  // namespace sharp::stoland

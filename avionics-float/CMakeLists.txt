@@ -6,9 +6,13 @@ add_library(sharp_avionics_float
   hold.cpp
   input.cpp
   integ.cpp
+  lateral.cpp
   latint.cpp
   limit.cpp
+  modes.cpp
   pitch.cpp
-  roll.cpp)
+  roll.cpp
+  speed.cpp
+  vertical.cpp)
 target_include_directories(sharp_avionics_float PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_avionics_float PUBLIC sharp_harness sharp_stl PRIVATE sharp_options)

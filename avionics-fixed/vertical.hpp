@@ -1,0 +1,288 @@
+#pragma once
+// The vertical autopilot modes in NEWFI form (reconstruction after gnc-notes C8, C9 and A4,
+// docs/autopilot-vertical.md): altitude hold ALTHLD (mode 6), altitude select ALTSEL (7), flight-path
+// angle hold FPAHLD (8) and select FPASEL (10), go-around pitch GOARND (16). Each commands the pitch
+// attitude ITHCOM that PITATT follows, as
+//   ITHCOM = LIMIT(P + THETA_REF + I, ITHCML)
+// with P its proportional term and I its integral. A law is engaged when the autopilot is (IAPEN)
+// and IPMODE has its number. Not engaged it writes no ITHCOM: its integral is 0 and THETA_REF is
+// ITHCOM - P of the present values, so engaging continues the command without a jump (gnc-notes C12,
+// the Sperry coupler's synchronising mode of A4).
+//   ALTHLD  E = LIMIT(IALTRF - IZCG, 250 ft),  P = IKALTO E - IKAH1 IHDTCM,  I += IKGALT E at 16 times
+//           the resolution (IALTIN, limited to 10 deg), I/16 in the command
+//           (not engaged, IALTRF follows IZCG, or is IALTSA once ALTSEL has captured it: IALCAP)
+//   ALTSEL  D = LIMIT(IALTSA - IZCG, 1000 ft),  the h-dot command IHHCMD steps by at most IHDSTP a
+//           frame toward LIMIT(IKCAP D, IVSLIM): the climb or descent at a limited vertical speed,
+//           then the asymptotic capture D/K_cap; IALFLG is latched when |D| <= K_cap |IHDTCM| and
+//           IALCAP set within IALBND of IALTSA. P = IKAH1 (IHHCMD - IHDTCM), I += IKHDI (same)
+//   FPA     GAMMA = IHDTCM / MAX(IVGND, 40 ft/s) in rad at 20626 counts, taken as deg x 360
+//           P = IKGAMA (GAMMA_C - GAMMA), I += IGAMAI (same); GAMMA_C is IFPREF (FPAHLD, the
+//           present FPA when engaged), IGACMD stepping toward IFPADS at IFPARL (FPASEL)
+//   GOARND  ITHCOM steps toward ITHGA at ITHRTL while IHDTCM < 0; once the sink is arrested
+//           (IGACLB latched) the FPA law on IGAGC, stepping from the present FPA toward IGAMGA.
+
+#include <ratio>
+#include <type_traits>
+
+#include "avionics-fixed/conventions.hpp"
+#include "avionics-fixed/limit.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "fixed/fixed.hpp"
+
+namespace sharp::avionics_fixed {
+
+namespace vertical {
+
+using Angle = stl::quantity_t<stl::ITHCOM>;
+using Altitude = stl::quantity_t<stl::IZCG>;
+using AltitudeRate = stl::quantity_t<stl::IHDTCM>;
+using Mode = stl::quantity_t<stl::IPMODE>;
+
+// The table names no unit deg/ft, deg/(ft/s) or 1/s: those gains are held as unit 1 at the scale that
+// makes their product the result's counts, and the product (of unit From) is taken as unit To here,
+// once per term, its scale unchanged.
+template <class To, class From, class X>
+constexpr auto regard_as(const X& x) {
+  using T = fixed::value_t<X>;
+  static_assert(std::is_same_v<typename T::unit, From>, "the product of the gain has the unit expected");
+  return fixed::relabel<typename T::scale, To>(x);
+}
+
+// 20626 counts per rad, the radian at 360 per deg to 23 ppm (20626.48): the same word.
+template <class X>
+constexpr auto radians_as_angle(const X& x) {
+  using T = fixed::value_t<X>;
+  static_assert(std::is_same_v<typename T::unit, fixed::unit::one> &&
+                    std::ratio_equal_v<typename T::scale, std::ratio<20626>>,
+                "an angle from a ratio is a ratio at 20626 per rad");
+  return fixed::relabel<std::ratio<360>, fixed::unit::deg>(x);
+}
+
+template <fixed::policy P, int Number>
+bool engaged(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  if (fixed::bind<P>(stl::IAPEN, stl) == 0_c) return false;
+  return fixed::bind<P>(stl::IPMODE, stl) == Mode::with_policy<P>::template from_counts<Number>();
+}
+
+template <fixed::policy P>
+auto set(const auto& discrete) {
+  return set_discrete<fixed::value_t<std::remove_cvref_t<decltype(discrete)>>>();
+}
+
+// GAMMA = IHDTCM x 20626 / MAX(IVGND, 40 ft/s): the small angle of the path, tan gamma = h-dot / V_g.
+template <fixed::policy P>
+Angle::with_policy<P> flight_path_angle(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  using Speed = fixed::value_t<decltype(fixed::bind<P>(stl::IVGND, stl))>;
+  constexpr Speed kLowest = Speed::template from_counts<4000>();  // 40 ft/s
+  const auto IVGND = fixed::bind<P>(stl::IVGND, stl);
+  const auto IHDTCM = fixed::bind<P>(stl::IHDTCM, stl);
+  const Speed speed = IVGND < kLowest ? kLowest : IVGND.read();
+  return radians_as_angle((IHDTCM * 20626_c) / speed);
+}
+
+template <fixed::policy P>
+struct PitchCommand {
+  Angle::with_policy<P> command, increment;
+};
+
+// The FPA law: P = IKGAMA (GAMMA_C - GAMMA)/1000, the increment RND(IGAMAI (GAMMA_C - GAMMA)).
+template <fixed::policy P>
+PitchCommand<P> fpa_law(fixed::CellBlock stl, const Angle::with_policy<P>& gamma_command,
+                        const Angle::with_policy<P>& gamma, const Angle::with_policy<P>& reference,
+                        const Angle::with_policy<P>& integral) {
+  using namespace fixed::literals;
+  const auto error = gamma_command - gamma;
+  const auto increment = fixed::round_upper(error * fixed::bind<P>(stl::IGAMAI, stl));
+  const auto command = ((error * fixed::bind<P>(stl::IKGAMA, stl)) / 1000_c + reference) + integral;
+  return {limited(command, fixed::bind<P>(stl::ITHCML, stl).read()), increment};
+}
+
+// ALTHLD's P: IKALTO E/1000 - IKAH1 IHDTCM/1000, with its E.
+template <fixed::policy P>
+struct AltitudeTerm {
+  Altitude::with_policy<P> error;
+  Angle::with_policy<P> term;
+};
+
+template <fixed::policy P>
+AltitudeTerm<P> altitude_term(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  using fixed::unit::deg;
+  constexpr auto kErrorLimit = Altitude::with_policy<P>::template from_counts<1000>();  // 250 ft
+  const auto error = limited(fixed::bind<P>(stl::IALTRF, stl) - fixed::bind<P>(stl::IZCG, stl), kErrorLimit);
+  const auto height = regard_as<deg, fixed::unit::ft>((error * fixed::bind<P>(stl::IKALTO, stl)) / 1000_c);
+  const auto rate = regard_as<deg, fixed::unit::ft_per_s>(
+      (fixed::bind<P>(stl::IHDTCM, stl) * fixed::bind<P>(stl::IKAH1, stl)) / 1000_c);
+  return {error, height - rate};
+}
+
+}  // namespace vertical
+
+inline constexpr fixed::Routine kAlthld{"ALTHLD"};
+inline constexpr fixed::Routine kAltsel{"ALTSEL"};
+inline constexpr fixed::Routine kFpahld{"FPAHLD"};
+inline constexpr fixed::Routine kFpasel{"FPASEL"};
+inline constexpr fixed::Routine kGoarnd{"GOARND"};
+
+template <fixed::policy P>
+void althld(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kAlthld};
+  auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
+  auto IALTHR = fixed::bind<P>(cell::IALTHR, stl);
+  auto IALTIN = fixed::bind<P>(cell::IALTIN, stl);
+  if (!vertical::engaged<P, 6>(stl)) {
+    // NOT ENGAGED: THE REFERENCE IS THE PRESENT ALTITUDE, OR THE ONE ALTITUDE SELECT CAPTURED
+    auto IALTRF = fixed::bind<P>(cell::IALTRF, stl);
+    IALTRF = fixed::bind<P>(cell::IALCAP, stl) == 0_c ? fixed::bind<P>(cell::IZCG, stl).read()
+                                                       : fixed::bind<P>(cell::IALTSA, stl).read();
+    IALTHR = ITHCOM - vertical::altitude_term<P>(stl).term;
+    IALTIN = 0_c;
+    return;
+  }
+  using Integral = fixed::value_t<decltype(IALTIN)>;
+  constexpr auto kIntegralLimit = Integral::template from_counts<57600>();  // 10 deg
+  const auto altitude = vertical::altitude_term<P>(stl);
+  const auto increment = vertical::regard_as<fixed::unit::deg, fixed::unit::ft>(
+      fixed::round_upper(altitude.error * fixed::bind<P>(cell::IKGALT, stl)));
+  IALTIN = limited(increment + IALTIN, kIntegralLimit);
+  ITHCOM = limited((altitude.term + IALTHR) + fixed::shift_right<4>(IALTIN), fixed::bind<P>(cell::ITHCML, stl).read());
+}
+
+template <fixed::policy P>
+void altsel(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  using fixed::unit::deg;
+  using fixed::unit::ft_per_s;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kAltsel};
+  auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
+  auto IHHCMD = fixed::bind<P>(cell::IHHCMD, stl);
+  auto IALFLG = fixed::bind<P>(cell::IALFLG, stl);
+  auto IALCAP = fixed::bind<P>(cell::IALCAP, stl);
+  auto IALSTR = fixed::bind<P>(cell::IALSTR, stl);
+  auto IZALS = fixed::bind<P>(cell::IZALS, stl);
+  auto IDZALS = fixed::bind<P>(cell::IDZALS, stl);
+  const auto IHDTCM = fixed::bind<P>(cell::IHDTCM, stl);
+  if (!vertical::engaged<P, 7>(stl)) {
+    // NOT ENGAGED: THE H-DOT COMMAND FOLLOWS H-DOT, NOTHING CAPTURED
+    IHHCMD = IHDTCM;
+    IALFLG = 0_c;
+    IALCAP = 0_c;
+    IALSTR = ITHCOM;
+    IZALS = 0_c;
+    IDZALS = 0_c;
+    return;
+  }
+  constexpr auto kDistanceLimit = vertical::Altitude::with_policy<P>::template from_counts<4000>();  // 1000 ft
+  const auto distance =
+      limited(fixed::bind<P>(cell::IALTSA, stl) - fixed::bind<P>(cell::IZCG, stl), kDistanceLimit);
+  const auto asymptotic =
+      vertical::regard_as<ft_per_s, fixed::unit::ft>((distance * fixed::bind<P>(cell::IKCAP, stl)) / 1000_c);
+  if (abs(IHDTCM.read()) >= abs(asymptotic)) IALFLG = vertical::set<P>(IALFLG);  // |D| <= K_cap |H-DOT|
+  if (IALFLG != 0_c && fixed::bind<P>(cell::IALBND, stl) >= abs(distance)) IALCAP = vertical::set<P>(IALCAP);
+  const auto target = limited(asymptotic, fixed::bind<P>(cell::IVSLIM, stl).read());
+  IHHCMD = limited(target - IHHCMD, fixed::bind<P>(cell::IHDSTP, stl).read()) + IHHCMD;
+  const auto rate_error = IHHCMD - IHDTCM;
+  IDZALS = vertical::regard_as<deg, ft_per_s>(fixed::round_upper(rate_error * fixed::bind<P>(cell::IKHDI, stl)));
+  const auto term = vertical::regard_as<deg, ft_per_s>((rate_error * fixed::bind<P>(cell::IKAH1, stl)) / 1000_c);
+  ITHCOM = limited((term + IALSTR) + IZALS, fixed::bind<P>(cell::ITHCML, stl).read());
+}
+
+template <fixed::policy P>
+void fpahld(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kFpahld};
+  auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
+  auto IFPREF = fixed::bind<P>(cell::IFPREF, stl);
+  auto IFPHTR = fixed::bind<P>(cell::IFPHTR, stl);
+  auto IZFPH = fixed::bind<P>(cell::IZFPH, stl);
+  auto IDZFPH = fixed::bind<P>(cell::IDZFPH, stl);
+  const auto gamma = vertical::flight_path_angle<P>(stl);
+  if (!vertical::engaged<P, 8>(stl)) {
+    // NOT ENGAGED: THE REFERENCE IS THE PRESENT FLIGHT-PATH ANGLE
+    IFPREF = gamma;
+    IFPHTR = ITHCOM;
+    IZFPH = 0_c;
+    IDZFPH = 0_c;
+    return;
+  }
+  const auto law = vertical::fpa_law<P>(stl, IFPREF, gamma, IFPHTR, IZFPH);
+  ITHCOM = law.command;
+  IDZFPH = law.increment;
+}
+
+template <fixed::policy P>
+void fpasel(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kFpasel};
+  auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
+  auto IGACMD = fixed::bind<P>(cell::IGACMD, stl);
+  auto IFPSTR = fixed::bind<P>(cell::IFPSTR, stl);
+  auto IZFPS = fixed::bind<P>(cell::IZFPS, stl);
+  auto IDZFPS = fixed::bind<P>(cell::IDZFPS, stl);
+  const auto gamma = vertical::flight_path_angle<P>(stl);
+  if (!vertical::engaged<P, 10>(stl)) {
+    // NOT ENGAGED: THE COMMAND IS THE PRESENT FLIGHT-PATH ANGLE
+    IGACMD = gamma;
+    IFPSTR = ITHCOM;
+    IZFPS = 0_c;
+    IDZFPS = 0_c;
+    return;
+  }
+  IGACMD = limited(fixed::bind<P>(cell::IFPADS, stl) - IGACMD, per_frame(fixed::bind<P>(cell::IFPARL, stl))) + IGACMD;
+  const auto law = vertical::fpa_law<P>(stl, IGACMD, gamma, IFPSTR, IZFPS);
+  ITHCOM = law.command;
+  IDZFPS = law.increment;
+}
+
+template <fixed::policy P>
+void goarnd(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kGoarnd};
+  auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
+  auto IGACLB = fixed::bind<P>(cell::IGACLB, stl);
+  auto IGAGC = fixed::bind<P>(cell::IGAGC, stl);
+  auto IGATHR = fixed::bind<P>(cell::IGATHR, stl);
+  auto IGAINT = fixed::bind<P>(cell::IGAINT, stl);
+  const auto gamma = vertical::flight_path_angle<P>(stl);
+  const auto synchronise = [&] {
+    IGAGC = gamma;
+    IGATHR = ITHCOM;
+    IGAINT = 0_c;
+  };
+  if (!vertical::engaged<P, 16>(stl)) {
+    // NOT ENGAGED: NO CLIMB YET, THE CLIMB'S COMMANDS FOLLOW THE PRESENT ONES
+    IGACLB = 0_c;
+    synchronise();
+    return;
+  }
+  if (IGACLB == 0_c) {
+    if (fixed::bind<P>(cell::IHDTCM, stl) < 0_c) {
+      // STILL SINKING: PITCH UP TO THE GO-AROUND ATTITUDE AT THE COMMAND RATE
+      ITHCOM = limited(fixed::bind<P>(cell::ITHGA, stl) - ITHCOM, per_frame(fixed::bind<P>(cell::ITHRTL, stl))) +
+               ITHCOM;
+      return;
+    }
+    IGACLB = vertical::set<P>(IGACLB);  // THE SINK IS ARRESTED: CLIMB ON THE FLIGHT-PATH ANGLE
+    synchronise();
+  }
+  IGAGC = limited(fixed::bind<P>(cell::IGAMGA, stl) - IGAGC, per_frame(fixed::bind<P>(cell::IFPARL, stl))) + IGAGC;
+  const auto law = vertical::fpa_law<P>(stl, IGAGC, gamma, IGATHR, IGAINT);
+  ITHCOM = law.command;
+  IGAINT = limited(law.increment + IGAINT, fixed::bind<P>(cell::ITHCML, stl).read());
+}
+
+SHARP_NEWFI_EXTERN(althld);
+SHARP_NEWFI_EXTERN(altsel);
+SHARP_NEWFI_EXTERN(fpahld);
+SHARP_NEWFI_EXTERN(fpasel);
+SHARP_NEWFI_EXTERN(goarnd);
+
+}  // namespace sharp::avionics_fixed

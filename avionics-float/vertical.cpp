@@ -1,0 +1,136 @@
+#include "avionics-float/vertical.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "avionics-float/block.hpp"
+
+namespace sharp::avionics_float {
+
+namespace {
+
+namespace cell = stl;
+
+bool engaged(FloatBlock c, double mode) { return at(c, cell::IAPEN) != 0 && at(c, cell::IPMODE) == mode; }
+
+// The small angle of the path, tan gamma = h-dot / V_g, in degrees; V_g at least 40 ft/s.
+double flight_path_angle(FloatBlock c) {
+  return at(c, cell::IHDTCM) / std::max(at(c, cell::IVGND), 40.0) * kDegPerRad;
+}
+
+struct PitchCommand {
+  double command, increment;
+};
+
+PitchCommand fpa_law(FloatBlock c, double gamma_command, double gamma, double reference, double integral) {
+  const double error = gamma_command - gamma;
+  const double command = error * at(c, cell::IKGAMA) + reference + integral;
+  return {limited(command, at(c, cell::ITHCML)), error * at(c, cell::IGAMAI)};
+}
+
+struct AltitudeTerm {
+  double error, term;
+};
+
+AltitudeTerm altitude_term(FloatBlock c) {
+  const double error = limited(at(c, cell::IALTRF) - at(c, cell::IZCG), 250.0);
+  return {error, error * at(c, cell::IKALTO) - at(c, cell::IHDTCM) * at(c, cell::IKAH1)};
+}
+
+// A command stepping toward its target by at most `step`.
+double toward(double command, double target, double step) { return command + limited(target - command, step); }
+
+}  // namespace
+
+void althld(FloatBlock c) {
+  if (!engaged(c, 6)) {
+    at(c, cell::IALTRF) = at(c, cell::IALCAP) == 0 ? at(c, cell::IZCG) : at(c, cell::IALTSA);
+    at(c, cell::IALTHR) = at(c, cell::ITHCOM) - altitude_term(c).term;
+    at(c, cell::IALTIN) = 0;
+    return;
+  }
+  const AltitudeTerm altitude = altitude_term(c);
+  at(c, cell::IALTIN) = limited(altitude.error * at(c, cell::IKGALT) + at(c, cell::IALTIN), 10.0);
+  at(c, cell::ITHCOM) = limited(altitude.term + at(c, cell::IALTHR) + at(c, cell::IALTIN), at(c, cell::ITHCML));
+}
+
+void altsel(FloatBlock c) {
+  const double hdot = at(c, cell::IHDTCM);
+  if (!engaged(c, 7)) {
+    at(c, cell::IHHCMD) = hdot;
+    at(c, cell::IALFLG) = 0;
+    at(c, cell::IALCAP) = 0;
+    at(c, cell::IALSTR) = at(c, cell::ITHCOM);
+    at(c, cell::IZALS) = 0;
+    at(c, cell::IDZALS) = 0;
+    return;
+  }
+  const double distance = limited(at(c, cell::IALTSA) - at(c, cell::IZCG), 1000.0);
+  const double asymptotic = distance * at(c, cell::IKCAP);
+  if (std::abs(hdot) >= std::abs(asymptotic)) at(c, cell::IALFLG) = kSet;
+  if (at(c, cell::IALFLG) != 0 && at(c, cell::IALBND) >= std::abs(distance)) at(c, cell::IALCAP) = kSet;
+  const double target = limited(asymptotic, at(c, cell::IVSLIM));
+  at(c, cell::IHHCMD) = toward(at(c, cell::IHHCMD), target, at(c, cell::IHDSTP));
+  const double rate_error = at(c, cell::IHHCMD) - hdot;
+  at(c, cell::IDZALS) = rate_error * at(c, cell::IKHDI);
+  at(c, cell::ITHCOM) = limited(rate_error * at(c, cell::IKAH1) + at(c, cell::IALSTR) + at(c, cell::IZALS),
+                                at(c, cell::ITHCML));
+}
+
+void fpahld(FloatBlock c) {
+  const double gamma = flight_path_angle(c);
+  if (!engaged(c, 8)) {
+    at(c, cell::IFPREF) = gamma;
+    at(c, cell::IFPHTR) = at(c, cell::ITHCOM);
+    at(c, cell::IZFPH) = 0;
+    at(c, cell::IDZFPH) = 0;
+    return;
+  }
+  const PitchCommand law = fpa_law(c, at(c, cell::IFPREF), gamma, at(c, cell::IFPHTR), at(c, cell::IZFPH));
+  at(c, cell::ITHCOM) = law.command;
+  at(c, cell::IDZFPH) = law.increment;
+}
+
+void fpasel(FloatBlock c) {
+  const double gamma = flight_path_angle(c);
+  if (!engaged(c, 10)) {
+    at(c, cell::IGACMD) = gamma;
+    at(c, cell::IFPSTR) = at(c, cell::ITHCOM);
+    at(c, cell::IZFPS) = 0;
+    at(c, cell::IDZFPS) = 0;
+    return;
+  }
+  at(c, cell::IGACMD) = toward(at(c, cell::IGACMD), at(c, cell::IFPADS), at(c, cell::IFPARL) * kFrameSeconds);
+  const PitchCommand law = fpa_law(c, at(c, cell::IGACMD), gamma, at(c, cell::IFPSTR), at(c, cell::IZFPS));
+  at(c, cell::ITHCOM) = law.command;
+  at(c, cell::IDZFPS) = law.increment;
+}
+
+void goarnd(FloatBlock c) {
+  const double gamma = flight_path_angle(c);
+  const auto synchronise = [&] {
+    at(c, cell::IGAGC) = gamma;
+    at(c, cell::IGATHR) = at(c, cell::ITHCOM);
+    at(c, cell::IGAINT) = 0;
+  };
+  if (!engaged(c, 16)) {
+    at(c, cell::IGACLB) = 0;
+    synchronise();
+    return;
+  }
+  if (at(c, cell::IGACLB) == 0) {
+    if (at(c, cell::IHDTCM) < 0) {
+      at(c, cell::ITHCOM) =
+          toward(at(c, cell::ITHCOM), at(c, cell::ITHGA), at(c, cell::ITHRTL) * kFrameSeconds);
+      return;
+    }
+    at(c, cell::IGACLB) = kSet;
+    synchronise();
+  }
+  at(c, cell::IGAGC) = toward(at(c, cell::IGAGC), at(c, cell::IGAMGA), at(c, cell::IFPARL) * kFrameSeconds);
+  const PitchCommand law = fpa_law(c, at(c, cell::IGAGC), gamma, at(c, cell::IGATHR), at(c, cell::IGAINT));
+  at(c, cell::ITHCOM) = law.command;
+  at(c, cell::IGAINT) = limited(law.increment + at(c, cell::IGAINT), at(c, cell::ITHCML));
+}
+
+}  // namespace sharp::avionics_float
