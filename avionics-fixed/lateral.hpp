@@ -4,7 +4,10 @@
 // the go-around's lateral law in IRMODE 16) and heading select HDGSEL (IRMODE 11). Both command the
 // roll attitude hold ROLATT through IPHCOM with the one heading law, on their own reference R:
 //   E      = R - IPSIA, wrapped the short way round to -180 <= E < 180 deg     -> IEPSY
-//   IPHCOM = LIMIT((IKPSI * LIMIT(E, 90 deg))/1000 - (IKPSDT * IPSDOT)/1000, IPHHDL)
+//   IPHCOM = LIMIT((IKPSI * LIMIT(E, 90 deg))/1000 - (IKPSDT * LIMIT(IPSDOT, 30 deg/s))/1000, IPHHDL)
+//   IDLRAP = (IKPSR * (N - LIMIT(E - N, IPSRLM)))/1000, N = LIMIT(E, IPSRLM)
+//            the rudder term (nose right), which RYSAS adds: K_psir E within the window IPSRLM,
+//            fading to 0 at twice it and 0 beyond, so that a commanded turn is flown by the bank
 // The heading is IPSIA (B-1's heading, 0..360 deg); the yaw rate term leads the roll-out of a turn.
 // HDGHLD holds IDHOLD, which follows IPSIA whenever it is not engaged; in go-around it commands
 // wings level (IPHCOM = 0, IDHOLD still following) until |IPHI| <= 2 deg, latches IGALVL and then
@@ -62,14 +65,23 @@ void heading_law(fixed::CellBlock stl, const Reference& reference) {
   const auto IKPSDT = fixed::bind<P>(cell::IKPSDT, stl);
   const auto IPHHDL = fixed::bind<P>(cell::IPHHDL, stl);
   auto IEPSY = fixed::bind<P>(cell::IEPSY, stl);
+  const auto IKPSR = fixed::bind<P>(cell::IKPSR, stl);
+  const auto IPSRLM = fixed::bind<P>(cell::IPSRLM, stl);
   auto IPHCOM = fixed::bind<P>(cell::IPHCOM, stl);
+  auto IDLRAP = fixed::bind<P>(cell::IDLRAP, stl);
   using H = fixed::value_t<decltype(IEPSY)>;
 
   const H error = heading_error(fixed::read(reference), IPSIA.read());
   IEPSY = error;
   const auto bounded = limited(error, H::template from_counts<32400>());
-  const auto command = (bounded * IKPSI) / 1000_c - as_angle((IPSDOT * IKPSDT) / 1000_c);
+  using Rate = fixed::value_t<decltype(IPSDOT)>;
+  const auto rate = limited(IPSDOT.read(), Rate::template from_counts<10800>());
+  const auto command = (bounded * IKPSI) / 1000_c - as_angle((rate * IKPSDT) / 1000_c);
   IPHCOM = limited(command, IPHHDL.read());
+  // THE RUDDER TERM: K E WITHIN THE WINDOW B, FADING TO 0 AT 2B, 0 BEYOND (A TURN IS THE BANK'S)
+  const auto near = limited(error, IPSRLM.read());
+  const auto far = limited(error - near, IPSRLM.read());
+  IDLRAP = ((near - far) * IKPSR) / 1000_c;
 }
 
 // Go-around: wings level first, the reference still following; then the heading reached is held.
@@ -85,6 +97,7 @@ void go_around_heading(fixed::CellBlock stl) {
   }
   IDHOLD = fixed::bind<P>(cell::IPSIA, stl).read();
   fixed::bind<P>(cell::IPHCOM, stl) = 0_c;
+  fixed::bind<P>(cell::IDLRAP, stl) = 0_c;
   const auto IPHI = fixed::bind<P>(cell::IPHI, stl);
   using Roll = fixed::value_t<decltype(IPHI)>;
   if (abs(IPHI.read()) < Roll::template from_counts<721>())
@@ -109,8 +122,10 @@ void hdghld(fixed::CellBlock stl) {
     heading_law<P>(stl, IDHOLD);
     return;
   }
-  // NOT ENGAGED: THE REFERENCE FOLLOWS THE HEADING
+  // NOT ENGAGED: THE REFERENCE FOLLOWS THE HEADING, THE RUDDER TERM IS OFF (HDGSEL, NEXT, SETS IT
+  // WHEN IT IS ENGAGED)
   IDHOLD = fixed::bind<P>(cell::IPSIA, stl).read();
+  fixed::bind<P>(cell::IDLRAP, stl) = 0_c;
 }
 
 template <fixed::policy P>

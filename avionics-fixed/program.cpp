@@ -220,7 +220,8 @@ harness::RoutineSpec rysas() {
               cells(cell::IPSDOT, -0.5, 0.5),
               cells(cell::ITWSHR, 0.5, 5),
               cells(cell::IKR, 0, 3),
-              cells(cell::IKARI, 0, 1)};
+              cells(cell::IKARI, 0, 1),
+              cells(cell::IDLRAP, -10, 10)};
   r.outputs = {cells(cell::IDLACS), cells(cell::IDLRCS)};
   r.state = {cells(cell::IWASHR, -0.5, 0.5)};
   r.tolerances = {{"IWASHR", 50, kWashoutDrift}};
@@ -280,8 +281,8 @@ std::vector<std::pair<int, double>> attitude_block_data() {
       {cell::IYPHI.number, 5.0},    // deg aileron
       {cell::IKPHDB.number, 2.0},   // deg aileron per deg/s
       // YAW DAMPER
-      {cell::IKR.number, 1.5},     // deg rudder per deg/s, washed out
-      {cell::ITWSHR.number, 2.5},  // s
+      {cell::IKR.number, 3.0},     // deg rudder per deg/s, washed out (lateral tuning: gust yaw)
+      {cell::ITWSHR.number, 5.0},  // s
       {cell::IKARI.number, 0.5},   // deg rudder per deg aileron
       // TOUCHDOWN CUT-OFF: THE CG 8 FT ABOVE THE RUNWAY, THE MAIN WHEELS ON IT
       {cell::IZ.number, -8.0},

@@ -20,6 +20,8 @@ constexpr Files kLateral{"avionics-float/lateral.cpp", "avionics-fixed/lateral.h
 
 // The heading law's float form forms the gain terms exactly, the fixed form truncates each of its two
 // quotients to the count: IPHCOM may differ by up to two counts.
+constexpr std::string_view kRudderQuotient =
+    "the fixed form truncates (IKPSR x LIMIT(E, IPSRLM))/1000 to the count, the float form does not";
 constexpr std::string_view kTwoQuotients =
     "the fixed form truncates (IKPSI x E)/1000 and (IKPSDT x IPSDOT)/1000 to the count each, the float form "
     "does not";
@@ -36,13 +38,21 @@ constexpr std::string_view kHalfTurn =
 
 std::vector<harness::Exception> tie_exceptions() {
   return {{harness::Form::floating, harness::Form::fixed, "IEPSY", kHalfTurn, &half_a_turn},
-          {harness::Form::floating, harness::Form::fixed, "IPHCOM", kHalfTurn, &half_a_turn}};
+          {harness::Form::floating, harness::Form::fixed, "IPHCOM", kHalfTurn, &half_a_turn},
+          {harness::Form::floating, harness::Form::fixed, "IDLRAP", kHalfTurn, &half_a_turn}};
 }
 
-// The heading law's inputs, common to both routines.
+// The heading law's inputs, common to both routines. The yaw rate's range passes the law's 30 deg/s
+// limit (0.524 rad/s) so that the limit is exercised: with it and these gains no product or quotient
+// can leave a word for any IPSDOT.
 std::vector<harness::CellRange> heading_law_inputs() {
-  return {cells(cell::IPSIA, 0, 360), cells(cell::IPSDOT, -0.2, 0.2), cells(cell::IKPSI, 0, 2.5),
-          cells(cell::IKPSDT, 0, 3), cells(cell::IPHHDL, 0, 30)};
+  return {cells(cell::IPSIA, 0, 360), cells(cell::IPSDOT, -0.7, 0.7), cells(cell::IKPSI, 0, 2.5),
+          cells(cell::IKPSDT, 0, 3),  cells(cell::IPHHDL, 0, 30),     cells(cell::IKPSR, 0, 10),
+          cells(cell::IPSRLM, 0, 10)};
+}
+
+std::vector<harness::Tolerance> heading_law_tolerances() {
+  return {{"IPHCOM", 2, kTwoQuotients}, {"IDLRAP", 1, kRudderQuotient}};
 }
 
 harness::RoutineSpec hdghld() {
@@ -54,10 +64,10 @@ harness::RoutineSpec hdghld() {
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), cells(cell::IRMODE, 9, 16), cells(cell::IPHI, -10, 10)};
   const std::vector<harness::CellRange> law = heading_law_inputs();
   r.inputs.insert(r.inputs.end(), law.begin(), law.end());
-  r.outputs = {cells(cell::IEPSY), cells(cell::IPHCOM)};
+  r.outputs = {cells(cell::IEPSY), cells(cell::IPHCOM), cells(cell::IDLRAP)};
   r.state = {cells(cell::IDHOLD, 0, 360), cells(cell::IGALVL, kDiscrete, 0)};
   r.exceptions = tie_exceptions();
-  r.tolerances = {{"IPHCOM", 2, kTwoQuotients}};
+  r.tolerances = heading_law_tolerances();
   return r;
 }
 
@@ -68,9 +78,9 @@ harness::RoutineSpec hdgsel() {
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), cells(cell::IRMODE, 10, 12), cells(cell::IHDGSR, 0, 360)};
   const std::vector<harness::CellRange> law = heading_law_inputs();
   r.inputs.insert(r.inputs.end(), law.begin(), law.end());
-  r.outputs = {cells(cell::IEPSY), cells(cell::IPHCOM)};
+  r.outputs = {cells(cell::IEPSY), cells(cell::IPHCOM), cells(cell::IDLRAP)};
   r.exceptions = tie_exceptions();
-  r.tolerances = {{"IPHCOM", 2, kTwoQuotients}};
+  r.tolerances = heading_law_tolerances();
   return r;
 }
 
@@ -87,6 +97,10 @@ Area lateral_area() {
               {cell::IKPSI.number, 0.8},   // deg bank per deg heading error
               {cell::IKPSDT.number, 1.5},  // deg bank per deg/s yaw rate: the roll-out leads by 1.9 s
               {cell::IPHHDL.number, 25.0}, // deg, inside ROLATT's IPHCML of 30
+              // The rudder term holds the heading against the gusts' weathervaning, which the bank
+              // loop is too slow for (docs/autopilot-lateral.md, "The rudder term").
+              {cell::IKPSR.number, 8.0},   // deg rudder per deg heading error, within the window
+              {cell::IPSRLM.number, 2.0},  // deg: the window; the term fades to 0 at 4 deg of error
           }};
 }
 

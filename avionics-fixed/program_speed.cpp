@@ -25,14 +25,13 @@ CellRange element(std::string_view name, const Array& array, int index, double l
   return {name, array.first() + index - 1, 1, low, high};
 }
 
-// The fixed form truncates g sin(theta) to the count at 1000 per g and multiplies it by ten into
-// IASDOT's 10000 per g; the float form does not truncate: up to 10 counts, and one of the filter's
-// correction. The command inherits them through the rate gain (IKATD/20984 <= 0.25 count per count).
+// The fixed form truncates g sin(theta), divided straight into IASDOT's 10000 per g, and the
+// filter's correction: a count each; over a lockstep run IASFLT's drift adds through k_V.
 constexpr std::string_view kGravityTruncation =
-    "the fixed form truncates g sin(theta) at 1000 per g before the x 10 into IASDOT's 10000 per g: up to 10 "
-    "counts, and 1 of the filter's correction";
+    "the fixed form truncates g sin(theta) at IASDOT's 10000 per g and the filter's correction (1.8 counts on one "
+    "frame); IASFLT's drift adds through k_V over a lockstep run: 8.1 counts seen (examples/attitude-hold.toml)";
 constexpr std::string_view kCommandTruncation =
-    "IASDOT's truncation (11 counts) through the rate gain (<= 0.25 count per count), and the truncated quotients of the three terms: 3 counts seen";
+    "IASDOT's truncation (2 counts) through the rate gain (<= 0.25 count per count), and the truncated quotients of the three terms: 3 counts seen";
 
 constexpr std::string_view kFilterDrift =
     "a filter state: its step's RND and IASDOT's truncation (0.5 count a frame) settle over k_V's 2 s (40 frames)";
@@ -57,7 +56,7 @@ harness::RoutineSpec tass() {
   // IASREF = IZC(18) holds the reference's counts at 100 per kt.
   r.state = {cells(cell::IASFLT, 60, 150), cells(cell::IASPSP, 60, 150), cells(cell::IASREF, 6000, 15000),
              cells(cell::IATINT, -10, 10)};
-  r.tolerances = {{"IASDOT", 13, kGravityTruncation},
+  r.tolerances = {{"IASDOT", 10, kGravityTruncation},
                   {"IASFLT", 40, kFilterDrift},
                   {"IATINT", 200, kSwitchedIntegralDrift},
                   {"IATRC", 6, kCommandTruncation}};

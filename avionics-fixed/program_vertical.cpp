@@ -58,7 +58,7 @@ harness::RoutineSpec althld() {
                                 &fl::althld, SHARP_FIXED_FORM(fx::althld), kVertical);
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), mode_near(6), cells(cell::IALCAP, kDiscrete, 0),
               cells(cell::IALTSA, 0, 5000),     kAltitude,    kRate,
-              cells(cell::IKALTO, 0, 0.1),      cells(cell::IKAH1, 0, 1), cells(cell::IKGALT, 0, 0.0003),
+              cells(cell::IKALTO, 0, 0.2),      cells(cell::IKAH1, 0, 1), cells(cell::IKGALT, 0, 0.0003),
               kCommandLimit};
   r.state = {kCommand, cells(cell::IALTRF, 0, 5000), cells(cell::IALTHR, -20, 20), cells(cell::IALTIN, -10, 10)};
   r.tolerances = drifting({"IALTHR", "IALTIN"});
@@ -128,9 +128,9 @@ harness::RoutineSpec goarnd() {
 // The laws' gains (docs/autopilot-vertical.md), in physical units; the per-frame ones over 50 ms.
 std::vector<std::pair<int, double>> vertical_block_data() {
   return {
-      // ALTITUDE HOLD: 10 S FROM ALTITUDE ERROR TO H-DOT, THE INTEGRAL 0.004 DEG/(FT S)
-      {cell::IKALTO.number, 0.08},    // deg per ft
-      {cell::IKAH1.number, 0.8},      // deg per ft/s
+      // ALTITUDE HOLD: 6.7 S FROM ALTITUDE ERROR TO H-DOT, THE INTEGRAL 0.004 DEG/(FT S)
+      {cell::IKALTO.number, 0.15},    // deg per ft: docs/autopilot-vertical.md, "Tuning in turbulence"
+      {cell::IKAH1.number, 1.0},      // deg per ft/s
       {cell::IKGALT.number, 0.0002},  // deg per ft per frame
       // ALTITUDE SELECT: 8 FT/S AT MOST, CAPTURE ON 1/6 S, 1 FT/S^2, 20 FT BAND
       {cell::IKCAP.number, 1.0 / 6.0},  // 1/s (K_cap 6 s)

@@ -9,11 +9,12 @@
 //   IDZG(4) = RND(E * IKPHII)                    the increment of the integral IZG(4) (limit IYG(4))
 //   IDLAAP  = (IKPHI * E)/1000 + IZG(4)          the autopilot's aileron command, deg x 360
 // and otherwise the command and the integrator follow the attitude. With the SAS engaged (ISASEN):
-//   DA      = IDLAAP - (IKPHDB * IPHDOT)/1000    the aileron command, deg x 360
+//   DA      = IDLAAP - (IKPHDB * LIMIT(IPHDOT, 30 deg/s))/1000    the aileron command, deg x 360
 //   IDLACS  = LIMIT(DA rescaled to 0.04893 deg per count, 2047)
 //   Y       = IPSDOT - IWASH(1)/4                the washed-out yaw rate (IWASH(1) is kept at 4 times
 //   IWASH(1)= IWASH(1) + (Y * 0.05 s)/ITWASH(1)   the rate's scale: the low-passed rate)
-//   IDLRCS  = LIMIT(((IKR * Y)/1000 - (IKARI * DA)/1000) rescaled to 0.01728 deg per count, 2047)
+//   IDLRCS  = LIMIT(((IKR * LIMIT(Y, 30 deg/s))/1000 - (IKARI * DA)/1000 - IDLRAP) rescaled to 0.01728 deg per count,
+//             2047)                        IDLRAP: the heading modes' rudder term (positive nose right)
 // and otherwise IDLACS = IDLRCS = 0 with the washout following the yaw rate. Aileron is positive
 // right wing down, rudder positive trailing edge left (nose left): the damper opposes the yaw rate,
 // the interconnect the aileron's adverse yaw.
@@ -68,16 +69,20 @@ void rysas(fixed::CellBlock stl) {
   const auto ITWSHR = fixed::bind<P>(cell::ITWSHR, stl);
   const auto IKR = fixed::bind<P>(cell::IKR, stl);
   const auto IKARI = fixed::bind<P>(cell::IKARI, stl);
+  const auto IDLRAP = fixed::bind<P>(cell::IDLRAP, stl);
   using Rate = fixed::value_t<decltype(IPSDOT)>;
 
   // ROLL SAS
-  const auto aileron = IDLAAP - as_angle((IPHDOT * IKPHDB) / 1000_c);
+  const auto roll_rate = limited(IPHDOT.read(), fixed::value_t<decltype(IPHDOT)>::template from_counts<10800>());
+  const auto aileron = IDLAAP - as_angle((roll_rate * IKPHDB) / 1000_c);
   IDLACS = servo_command<fixed::value_t<decltype(IDLACS)>>(aileron);
   // YAW DAMPER: THE WASHED-OUT YAW RATE, AND THE AILERON-RUDDER INTERCONNECT
   const auto washed = IPSDOT - fixed::rescale<typename Rate::scale>(IWASHR);
   IWASHR = (washed * washout_step<P>()) / ITWSHR + IWASHR;
   const auto interconnect = (aileron * IKARI) / 1000_c;
-  const auto rudder = as_angle((washed * IKR) / 1000_c) - interconnect;
+  // LIMITED TO 30 DEG/S BEFORE THE GAIN: THE QUOTIENT STAYS IN A WORD IN A DEPARTURE (IKR UP TO 12 S)
+  const auto damped = limited(washed, Rate::template from_counts<10800>());
+  const auto rudder = as_angle((damped * IKR) / 1000_c) - interconnect - IDLRAP;
   IDLRCS = servo_command<fixed::value_t<decltype(IDLRCS)>>(rudder);
 }
 

@@ -4,7 +4,7 @@
 //
 // TASS, every frame: the complementary filter of the airspeed
 //   E       = ICAS x 4 - IASFLT                         kt x 400
-//   IASDOT  = (IACCXB - ITHETA x 1000/20626) x 10 + (E x IKVF)/10000     V-hat-dot in g x 10000
+//   IASDOT  = IACCXB x 10 - ITHETA x 10000/20626 + (E x IKVF)/10000     V-hat-dot in g x 10000
 //             (g sin(theta) ~ theta in rad, in g)
 //   IASFLT  = RND(IASDOT x 9994) + IASFLT               V-hat += V-hat-dot x 50 ms, kt x 400
 // then by the autothrottle mode IATENG: 16 go-around, IATRC = IATGAR (full rate to the stop);
@@ -67,11 +67,11 @@ void speed_filter(fixed::CellBlock stl) {
   const auto error = fixed::rescale<std::ratio<400>>(ICAS) - IASFLT;
   const auto correction =
       fixed::relabel<std::ratio<10000>, fixed::unit::g>((error * fixed::bind<P>(cell::IKVF, stl)) / 10000_c);
-  // g sin(theta) in g is sin(theta), taken as theta in rad: 360 x 57.2958 counts per rad.
+  // g sin(theta) in g is sin(theta), taken as theta in rad: 360 x 57.2958 counts per rad, divided
+  // straight into IASDOT's 10000 per g so that its truncation is one count, not ten.
   const auto gravity =
-      fixed::relabel<std::ratio<1000>, fixed::unit::g>((fixed::bind<P>(cell::ITHETA, stl) * 1000_c) / 20626_c);
-  const auto acceleration = fixed::bind<P>(cell::IACCXB, stl) - gravity;
-  IASDOT = fixed::rescale<std::ratio<10000>>(acceleration) + correction;
+      fixed::relabel<std::ratio<10000>, fixed::unit::g>((fixed::bind<P>(cell::ITHETA, stl) * 10000_c) / 20626_c);
+  IASDOT = fixed::rescale<std::ratio<10000>>(fixed::bind<P>(cell::IACCXB, stl)) - gravity + correction;
   // 50 ms of 19.0626 kt/s per g, at 400 per kt and 10000 per g: x 0.0381252 = 9994 / 2^18.
   IASFLT = fixed::relabel<std::ratio<400>, fixed::unit::kt>(fixed::round_upper(IASDOT * 9994_c)) + IASFLT;
 }

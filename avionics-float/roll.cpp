@@ -7,6 +7,11 @@ namespace sharp::avionics_float {
 
 void rolatt(FloatBlock c) { attitude_hold(c, avionics_fixed::kRollHold); }
 
+namespace {
+// The roll rate's and the washed-out yaw rate's limit before the SAS gains, as the fixed form's 10800 counts.
+constexpr double kDamperRateLimitDegPerS = 30;
+}  // namespace
+
 void rysas(FloatBlock c) {
   namespace cell = stl;
   const double yaw_rate = at(c, cell::IPSDOT);
@@ -18,12 +23,14 @@ void rysas(FloatBlock c) {
     return;
   }
   // ROLL SAS
-  const double aileron = at(c, cell::IDLAAP) - at(c, cell::IPHDOT) * at(c, cell::IKPHDB) * kDegPerRad;
+  const double aileron = at(c, cell::IDLAAP) -
+                         limited(at(c, cell::IPHDOT), kDamperRateLimitDegPerS / kDegPerRad) * at(c, cell::IKPHDB) * kDegPerRad;
   at(c, cell::IDLACS) = servo_command<cell::IDLACS>(aileron);
   // YAW DAMPER: THE WASHED-OUT YAW RATE, AND THE AILERON-RUDDER INTERCONNECT
   const double washed = yaw_rate - at(c, cell::IWASHR);
   at(c, cell::IWASHR) = washed * kFrameSeconds / at(c, cell::ITWSHR) + at(c, cell::IWASHR);
-  const double rudder = washed * at(c, cell::IKR) * kDegPerRad - aileron * at(c, cell::IKARI);
+  const double rudder =
+      limited(washed, kDamperRateLimitDegPerS / kDegPerRad) * at(c, cell::IKR) * kDegPerRad - aileron * at(c, cell::IKARI) - at(c, cell::IDLRAP);
   at(c, cell::IDLRCS) = servo_command<cell::IDLRCS>(rudder);
 }
 

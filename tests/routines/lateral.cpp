@@ -188,3 +188,56 @@ TEST_CASE("go-around: wings level until within 2 deg, then the heading reached i
   b = forms.frame("HDGHLD", b);
   CHECK(counts(b, cell::IGALVL.number) == 0);
 }
+
+TEST_CASE("the rudder term: K_psir E within the window, fading to 0 at twice it, 0 in a turn", "[lateral]") {
+  Lateral forms;
+  const double k = physical(block_data(), cell::IKPSR.number);
+  const double window = physical(block_data(), cell::IPSRLM.number);
+  const auto rudder = [&](double error) {
+    return physical(forms.frame("HDGHLD", holding(100 + error, 100)), cell::IDLRAP.number);
+  };
+  CHECK(rudder(0) == 0);
+  CHECK(rudder(0.5 * window) == Approx(0.5 * window * k).margin(1.0 / 360));
+  CHECK(rudder(-window) == Approx(-window * k).margin(1.0 / 360));
+  CHECK(rudder(1.5 * window) == Approx(0.5 * window * k).margin(1.0 / 360));
+  CHECK(rudder(-1.5 * window) == Approx(-0.5 * window * k).margin(1.0 / 360));
+  CHECK(rudder(2 * window) == 0);
+  CHECK(rudder(60) == 0);
+  CHECK(rudder(-60) == 0);
+  // HDGSEL flies the same term on its selection.
+  CHECK(physical(forms.frame("HDGSEL", selecting(101, 100)), cell::IDLRAP.number) == Approx(k).margin(1.0 / 360));
+  // Not engaged, and while the go-around levels the wings, the term is off.
+  Block off = holding(101, 100);
+  set(off, cell::IDLRAP.number, 5);
+  set(off, cell::IRMODE.number, 0);
+  CHECK(counts(forms.frame("HDGHLD", off), cell::IDLRAP.number) == 0);
+  set(off, cell::IRMODE.number, kGoAround);
+  set(off, cell::IPHI.number, 10);
+  CHECK(counts(forms.frame("HDGHLD", off), cell::IDLRAP.number) == 0);
+}
+
+TEST_CASE("RYSAS takes the heading modes' rudder term: positive IDLRAP is rudder trailing edge right",
+          "[lateral]") {
+  Emulated emulated;
+  const harness::RoutineSpec& r = program().routine("RYSAS");
+  Block in = block_data();
+  set(in, cell::ISASEN.number, kSet);
+  set(in, cell::IDLRAP.number, 5);
+  const Block fixed = run_fixed(r, in);
+  const Block listing = emulated.run(r, in);
+  CHECK(word_of(fixed, cell::IDLRCS.number) == word_of(listing, cell::IDLRCS.number));
+  CHECK(physical(fixed, cell::IDLRCS.number) == Approx(-5).margin(0.02));
+  CHECK(run_float(r, in)[static_cast<std::size_t>(cell::IDLRCS.number) - 1] == Approx(-5).margin(0.02));
+}
+
+TEST_CASE("the yaw rate is limited to 30 deg/s before its gain: no quotient leaves a word", "[lateral]") {
+  Lateral forms;
+  for (const double rate_deg_s : {-364.0, -30.0, 30.0, 364.0}) {
+    Block in = holding(100, 100);
+    set(in, cell::IKPSDT.number, 3.0);
+    set(in, cell::IPHHDL.number, 360.0);
+    set(in, cell::IPSDOT.number, rate_deg_s / 57.29577951308232);
+    const double expected = rate_deg_s > 0 ? -90.0 : 90.0;  // -K_psidot x 30 deg/s
+    CHECK(physical(forms.frame("HDGHLD", in), cell::IPHCOM.number) == Approx(expected).margin(2.0 / 360));
+  }
+}

@@ -46,8 +46,8 @@ Block level_flight(double mode) {
 }
 
 // The largest first step of a rate-limited command: ALTSEL's h-dot command moves by IHDSTP (0.05 ft/s x
-// 0.8 deg per ft/s), FPASEL's and GOARND's FPA command by IFPARL over a frame (0.025 deg x 1.2).
-constexpr double kFirstStep = 0.045;
+// 1.0 deg per ft/s), FPASEL's and GOARND's FPA command by IFPARL over a frame (0.025 deg x 1.2).
+constexpr double kFirstStep = 0.05;
 
 // A frame not engaged (IPMODE 0) then one engaged: ITHCOM moves by at most the law's first step.
 void engages_without_a_jump(std::string_view routine, double mode, double climb_rate, double step) {
@@ -104,20 +104,20 @@ TEST_CASE("ALTHLD: below the reference, or sinking, the pitch command rises; the
   set(b, cell::IALTHR.number, -4.94);
   set(b, cell::IZCG.number, 2150);
   b = frame(emulated, "ALTHLD", b);
-  CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94 + 10 * 0.08).margin(2.0 / 360));
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94 + 10 * 0.15).margin(2.0 / 360));
   // 10 ft low adds 0.002 deg a frame: 11.5 counts of the integral's 1/5760 deg (docs/autopilot-vertical.md)
   CHECK(physical(b, cell::IALTIN.number) == Approx(10 * 0.0002).margin(0.5 / 5760));
   set(b, cell::IZCG.number, 2160);
   set(b, cell::IHDTCM.number, -2.0);
   b = frame(emulated, "ALTHLD", b);
-  CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94 + 2 * 0.8).margin(2.0 / 360));
-  // 300 ft low: the error is limited to 250 ft (20 deg), the command to ITHCML (15 deg).
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94 + 2 * 1.0).margin(2.0 / 360));
+  // 300 ft low: the error is limited to 250 ft (37.5 deg), the command to ITHCML (15 deg).
   set(b, cell::IZCG.number, 1860);
   set(b, cell::IHDTCM.number, 0);
-  set(b, cell::IALTHR.number, -12.0);
+  set(b, cell::IALTHR.number, -30.0);
   b = frame(emulated, "ALTHLD", b);
   CHECK(physical(b, cell::ITHCOM.number) ==
-        Approx(-12.0 + 250 * 0.08 + physical(b, cell::IALTIN.number)).margin(2.0 / 360));
+        Approx(-30.0 + 250 * 0.15 + physical(b, cell::IALTIN.number)).margin(2.0 / 360));
   set(b, cell::IALTHR.number, -4.94);
   b = frame(emulated, "ALTHLD", b);
   CHECK(physical(b, cell::ITHCOM.number) == 15.0);
