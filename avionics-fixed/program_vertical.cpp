@@ -25,6 +25,7 @@ constexpr CellRange kAltitude = cells(cell::IZCG, 0, 5000);
 constexpr CellRange kRate = cells(cell::IHDTCM, -30, 30);
 constexpr CellRange kCommandLimit = cells(cell::ITHCML, 5, 20);
 constexpr CellRange kCommand = cells(cell::ITHCOM, -20, 20);
+constexpr CellRange kUnprotected = cells(cell::IVPCMD, -20, 20);  // the speed protection's, read to synchronise
 
 // The FPA laws' inputs: the FPA from h-dot and the ground speed (including speeds below the 40 ft/s
 // floor), the gains and the command limit.
@@ -59,7 +60,7 @@ harness::RoutineSpec althld() {
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), mode_near(6), cells(cell::IALCAP, kDiscrete, 0),
               cells(cell::IALTSA, 0, 5000),     kAltitude,    kRate,
               cells(cell::IKALTO, 0, 0.2),      cells(cell::IKAH1, 0, 1), cells(cell::IKGALT, 0, 0.0003),
-              kCommandLimit};
+              kCommandLimit,                    kUnprotected};
   r.state = {kCommand, cells(cell::IALTRF, 0, 5000), cells(cell::IALTHR, -20, 20), cells(cell::IALTIN, -10, 10)};
   r.tolerances = drifting({"IALTHR", "IALTIN"});
   return r;
@@ -72,7 +73,7 @@ harness::RoutineSpec altsel() {
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), mode_near(7), cells(cell::IALTSA, 0, 5000), kAltitude, kRate,
               cells(cell::IKCAP, 0, 0.5),       cells(cell::IALBND, 0, 50), cells(cell::IVSLIM, 0, 20),
               cells(cell::IHDSTP, 0, 0.2),      cells(cell::IKAH1, 0, 1),   cells(cell::IKHDI, 0, 0.005),
-              kCommandLimit};
+              kCommandLimit,                    kUnprotected};
   r.outputs = {cells(cell::IDZALS), cells(cell::IALCAP)};
   r.state = {kCommand, cells(cell::IHHCMD, -30, 30), cells(cell::IALFLG, kDiscrete, 0),
              cells(cell::IALSTR, -20, 20), cells(cell::IZALS, -10, 10)};
@@ -86,6 +87,7 @@ harness::RoutineSpec fpahld() {
                                 "FPA at engagement",
                                 &fl::fpahld, SHARP_FIXED_FORM(fx::fpahld), kVertical);
   r.inputs = fpa_inputs(8);
+  r.inputs.push_back(kUnprotected);
   r.outputs = {cells(cell::IDZFPH)};
   r.state = {kCommand, cells(cell::IFPREF, -10, 10), cells(cell::IFPHTR, -20, 20), cells(cell::IZFPH, -10, 10)};
   r.tolerances = drifting({"IFPHTR", "IFPREF", "IZFPH"});
@@ -98,6 +100,7 @@ harness::RoutineSpec fpasel() {
                                 "stepping toward IFPADS at IFPARL",
                                 &fl::fpasel, SHARP_FIXED_FORM(fx::fpasel), kVertical);
   r.inputs = fpa_inputs(10);
+  r.inputs.push_back(kUnprotected);
   r.inputs.push_back(cells(cell::IFPADS, -10, 10));
   r.inputs.push_back(cells(cell::IFPARL, 0, 2));
   r.outputs = {cells(cell::IDZFPS)};
@@ -109,19 +112,29 @@ harness::RoutineSpec fpasel() {
 
 harness::RoutineSpec goarnd() {
   harness::RoutineSpec r = spec("GOARND", "Go-around pitch (mode 16): pitch up to ITHGA while sinking, then "
-                                "climb on the FPA law toward IGAMGA",
+                                "climb on the FPA law toward IGAMGA; then the speed protection of all five laws",
                                 &fl::goarnd, SHARP_FIXED_FORM(fx::goarnd), kVertical);
   r.inputs = fpa_inputs(16);
   r.inputs.push_back(cells(cell::ITHGA, 0, 10));
   r.inputs.push_back(cells(cell::IGAMGA, 0, 6));
   r.inputs.push_back(cells(cell::IFPARL, 0, 2));
   r.inputs.push_back(cells(cell::ITHRTL, 0, 10));
+  // The speed protection: IPMODE over all the vertical modes and between them, speeds on both sides
+  // of the protection speed (the deficit limited to 20 kt), gains up to 15 deg/kt (20 x 15 x 360 counts
+  // stays in the quotient).
+  r.inputs[1] = cells(cell::IPMODE, 5, 17);
+  r.inputs.push_back(cells(cell::ICAS, 40, 150));
+  r.inputs.push_back(cells(cell::IVPROT, 50, 90));
+  r.inputs.push_back(cells(cell::IKVPR, 0, 15));
   r.state = {kCommand,
+             cells(cell::IVPRTH, 0, 30),
+             kUnprotected,
              cells(cell::IGACLB, kDiscrete, 0),
              cells(cell::IGAGC, -10, 10),
              cells(cell::IGATHR, -20, 20),
              cells(cell::IGAINT, -15, 15)};
-  r.tolerances = drifting({"IGATHR", "IGAGC", "IGAINT"});
+  r.tolerances = drifting({"IGATHR", "IGAGC", "IGAINT", "IVPCMD"});
+  r.tolerances.push_back({"IVPRTH", 1, "the fixed reduction truncates its divide by 1000 to the count"});
   return r;
 }
 
@@ -148,6 +161,9 @@ std::vector<std::pair<int, double>> vertical_block_data() {
       // GO-AROUND
       {cell::ITHGA.number, 8.0},   // deg
       {cell::IGAMGA.number, 4.0},  // deg
+      // SPEED PROTECTION (ALL FIVE LAWS): BELOW 70 KT, 10 DEG LESS PITCH PER KT OF DEFICIT
+      {cell::IVPROT.number, 70.0},  // kt: 1.08 x the 65 kt flaps-40 stall, docs/autopilot-vertical.md
+      {cell::IKVPR.number, 10.0},   // deg per kt
   };
 }
 

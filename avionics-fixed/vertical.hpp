@@ -20,6 +20,10 @@
 //           present FPA when engaged), IGACMD stepping toward IFPADS at IFPARL (FPASEL)
 //   GOARND  ITHCOM steps toward ITHGA at ITHRTL while IHDTCM < 0; once the sink is arrested
 //           (IGACLB latched) the FPA law on IGAGC, stepping from the present FPA toward IGAMGA.
+//   SPEED PROTECTION, at the end of GOARND (the last law of the vertical frame), for all five:
+//           IVPRTH steps by at most ITHRTL a frame toward LIMIT(IKVPR LIMIT(MAX(IVPROT - ICAS, 0), 20 kt), 2 ITHCML),
+//           0 while no vertical mode is engaged; IVPCMD = ITHCOM, then ITHCOM = LIMIT(ITHCOM - IVPRTH,
+//           ITHCML). The laws synchronise (and GOARND steps) on the unprotected command IVPCMD.
 
 #include <ratio>
 #include <type_traits>
@@ -63,6 +67,44 @@ bool engaged(fixed::CellBlock stl) {
   using namespace fixed::literals;
   if (fixed::bind<P>(stl::IAPEN, stl) == 0_c) return false;
   return fixed::bind<P>(stl::IPMODE, stl) == Mode::with_policy<P>::template from_counts<Number>();
+}
+
+// The command the engaged law gave before the speed protection took IVPRTH from it (IVPCMD, the last
+// frame's): what a law synchronises to, so that a change of vertical mode at low speed does not take
+// the reduction twice, whether the law runs before or after the engaged one.
+template <fixed::policy P>
+Angle::with_policy<P> unprotected_command(fixed::CellBlock stl) {
+  return fixed::bind<P>(stl::IVPCMD, stl).read();
+}
+
+template <fixed::policy P>
+bool any_engaged(fixed::CellBlock stl) {
+  return engaged<P, 6>(stl) || engaged<P, 7>(stl) || engaged<P, 8>(stl) || engaged<P, 10>(stl) ||
+         engaged<P, 16>(stl);
+}
+
+// Below IVPROT the pitch command gives up IKVPR deg per kt of the deficit, so that the aircraft trades
+// height for speed instead of stalling; the reduction moves at ITHRTL, so engaging does not jump.
+template <fixed::policy P>
+void speed_protection(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  auto IVPRTH = fixed::bind<P>(stl::IVPRTH, stl);
+  auto ITHCOM = fixed::bind<P>(stl::ITHCOM, stl);
+  fixed::bind<P>(stl::IVPCMD, stl) = ITHCOM.read();
+  if (!any_engaged<P>(stl)) {
+    IVPRTH = 0_c;
+    return;
+  }
+  const auto limit = fixed::bind<P>(stl::ITHCML, stl).read();
+  const auto deficit = fixed::bind<P>(stl::IVPROT, stl) - fixed::bind<P>(stl::ICAS, stl);
+  using Speed = fixed::value_t<std::remove_cvref_t<decltype(deficit)>>;
+  constexpr Speed kShortfallLimit = Speed::template from_counts<2000>();  // 20 kt: the product stays in the word
+  const Speed shortfall = deficit < 0_c ? Speed::template from_counts<0>() : Speed{deficit};
+  const auto reduction = (limited(shortfall, kShortfallLimit) * fixed::bind<P>(stl::IKVPR, stl)) / 1000_c;
+  // Up to twice ITHCML: from a law's +ITHCML to -ITHCML.
+  const auto target = limited(regard_as<fixed::unit::deg, fixed::unit::kt>(reduction), limit + limit);
+  IVPRTH = limited(target - IVPRTH, per_frame(fixed::bind<P>(stl::ITHRTL, stl))) + IVPRTH;
+  ITHCOM = limited(ITHCOM - IVPRTH, limit);
 }
 
 template <fixed::policy P>
@@ -139,7 +181,7 @@ void althld(fixed::CellBlock stl) {
     auto IALTRF = fixed::bind<P>(cell::IALTRF, stl);
     IALTRF = fixed::bind<P>(cell::IALCAP, stl) == 0_c ? fixed::bind<P>(cell::IZCG, stl).read()
                                                        : fixed::bind<P>(cell::IALTSA, stl).read();
-    IALTHR = ITHCOM - vertical::altitude_term<P>(stl).term;
+    IALTHR = vertical::unprotected_command<P>(stl) - vertical::altitude_term<P>(stl).term;
     IALTIN = 0_c;
     return;
   }
@@ -172,7 +214,7 @@ void altsel(fixed::CellBlock stl) {
     IHHCMD = IHDTCM;
     IALFLG = 0_c;
     IALCAP = 0_c;
-    IALSTR = ITHCOM;
+    IALSTR = vertical::unprotected_command<P>(stl);
     IZALS = 0_c;
     IDZALS = 0_c;
     return;
@@ -206,7 +248,7 @@ void fpahld(fixed::CellBlock stl) {
   if (!vertical::engaged<P, 8>(stl)) {
     // NOT ENGAGED: THE REFERENCE IS THE PRESENT FLIGHT-PATH ANGLE
     IFPREF = gamma;
-    IFPHTR = ITHCOM;
+    IFPHTR = vertical::unprotected_command<P>(stl);
     IZFPH = 0_c;
     IDZFPH = 0_c;
     return;
@@ -230,7 +272,7 @@ void fpasel(fixed::CellBlock stl) {
   if (!vertical::engaged<P, 10>(stl)) {
     // NOT ENGAGED: THE COMMAND IS THE PRESENT FLIGHT-PATH ANGLE
     IGACMD = gamma;
-    IFPSTR = ITHCOM;
+    IFPSTR = vertical::unprotected_command<P>(stl);
     IZFPS = 0_c;
     IDZFPS = 0_c;
     return;
@@ -241,11 +283,12 @@ void fpasel(fixed::CellBlock stl) {
   IDZFPS = law.increment;
 }
 
+namespace vertical {
+
 template <fixed::policy P>
-void goarnd(fixed::CellBlock stl) {
+void goarnd_law(fixed::CellBlock stl) {
   using namespace fixed::literals;
   namespace cell = sharp::stl;
-  const fixed::RoutineScope<P> routine{kGoarnd};
   auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
   auto IGACLB = fixed::bind<P>(cell::IGACLB, stl);
   auto IGAGC = fixed::bind<P>(cell::IGAGC, stl);
@@ -254,7 +297,7 @@ void goarnd(fixed::CellBlock stl) {
   const auto gamma = vertical::flight_path_angle<P>(stl);
   const auto synchronise = [&] {
     IGAGC = gamma;
-    IGATHR = ITHCOM;
+    IGATHR = vertical::unprotected_command<P>(stl);
     IGAINT = 0_c;
   };
   if (!vertical::engaged<P, 16>(stl)) {
@@ -266,8 +309,9 @@ void goarnd(fixed::CellBlock stl) {
   if (IGACLB == 0_c) {
     if (fixed::bind<P>(cell::IHDTCM, stl) < 0_c) {
       // STILL SINKING: PITCH UP TO THE GO-AROUND ATTITUDE AT THE COMMAND RATE
-      ITHCOM = limited(fixed::bind<P>(cell::ITHGA, stl) - ITHCOM, per_frame(fixed::bind<P>(cell::ITHRTL, stl))) +
-               ITHCOM;
+      const auto unprotected = vertical::unprotected_command<P>(stl);
+      ITHCOM = limited(fixed::bind<P>(cell::ITHGA, stl) - unprotected, per_frame(fixed::bind<P>(cell::ITHRTL, stl))) +
+               unprotected;
       return;
     }
     IGACLB = vertical::set<P>(IGACLB);  // THE SINK IS ARRESTED: CLIMB ON THE FLIGHT-PATH ANGLE
@@ -277,6 +321,15 @@ void goarnd(fixed::CellBlock stl) {
   const auto law = vertical::fpa_law<P>(stl, IGAGC, gamma, IGATHR, IGAINT);
   ITHCOM = law.command;
   IGAINT = limited(law.increment + IGAINT, fixed::bind<P>(cell::ITHCML, stl).read());
+}
+
+}  // namespace vertical
+
+template <fixed::policy P>
+void goarnd(fixed::CellBlock stl) {
+  const fixed::RoutineScope<P> routine{kGoarnd};
+  vertical::goarnd_law<P>(stl);
+  vertical::speed_protection<P>(stl);
 }
 
 SHARP_NEWFI_EXTERN(althld);

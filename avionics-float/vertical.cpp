@@ -37,6 +37,13 @@ AltitudeTerm altitude_term(FloatBlock c) {
   return {error, error * at(c, cell::IKALTO) - at(c, cell::IHDTCM) * at(c, cell::IKAH1)};
 }
 
+// The command before the speed protection took IVPRTH from it, the last frame's (the laws synchronise to it).
+double unprotected_command(FloatBlock c) { return at(c, cell::IVPCMD); }
+
+bool any_engaged(FloatBlock c) {
+  return engaged(c, 6) || engaged(c, 7) || engaged(c, 8) || engaged(c, 10) || engaged(c, 16);
+}
+
 // A command stepping toward its target by at most `step`.
 double toward(double command, double target, double step) { return command + limited(target - command, step); }
 
@@ -45,7 +52,7 @@ double toward(double command, double target, double step) { return command + lim
 void althld(FloatBlock c) {
   if (!engaged(c, 6)) {
     at(c, cell::IALTRF) = at(c, cell::IALCAP) == 0 ? at(c, cell::IZCG) : at(c, cell::IALTSA);
-    at(c, cell::IALTHR) = at(c, cell::ITHCOM) - altitude_term(c).term;
+    at(c, cell::IALTHR) = unprotected_command(c) - altitude_term(c).term;
     at(c, cell::IALTIN) = 0;
     return;
   }
@@ -60,7 +67,7 @@ void altsel(FloatBlock c) {
     at(c, cell::IHHCMD) = hdot;
     at(c, cell::IALFLG) = 0;
     at(c, cell::IALCAP) = 0;
-    at(c, cell::IALSTR) = at(c, cell::ITHCOM);
+    at(c, cell::IALSTR) = unprotected_command(c);
     at(c, cell::IZALS) = 0;
     at(c, cell::IDZALS) = 0;
     return;
@@ -81,7 +88,7 @@ void fpahld(FloatBlock c) {
   const double gamma = flight_path_angle(c);
   if (!engaged(c, 8)) {
     at(c, cell::IFPREF) = gamma;
-    at(c, cell::IFPHTR) = at(c, cell::ITHCOM);
+    at(c, cell::IFPHTR) = unprotected_command(c);
     at(c, cell::IZFPH) = 0;
     at(c, cell::IDZFPH) = 0;
     return;
@@ -95,7 +102,7 @@ void fpasel(FloatBlock c) {
   const double gamma = flight_path_angle(c);
   if (!engaged(c, 10)) {
     at(c, cell::IGACMD) = gamma;
-    at(c, cell::IFPSTR) = at(c, cell::ITHCOM);
+    at(c, cell::IFPSTR) = unprotected_command(c);
     at(c, cell::IZFPS) = 0;
     at(c, cell::IDZFPS) = 0;
     return;
@@ -106,11 +113,27 @@ void fpasel(FloatBlock c) {
   at(c, cell::IDZFPS) = law.increment;
 }
 
-void goarnd(FloatBlock c) {
+namespace {
+
+// Below IVPROT the pitch command gives up IKVPR deg per kt of the deficit; the reduction moves at ITHRTL.
+void speed_protection(FloatBlock c) {
+  at(c, cell::IVPCMD) = at(c, cell::ITHCOM);
+  if (!any_engaged(c)) {
+    at(c, cell::IVPRTH) = 0;
+    return;
+  }
+  const double limit = at(c, cell::ITHCML);
+  const double deficit = limited(std::max(at(c, cell::IVPROT) - at(c, cell::ICAS), 0.0), 20.0);
+  const double target = limited(deficit * at(c, cell::IKVPR), 2 * limit);  // from +ITHCML to -ITHCML
+  at(c, cell::IVPRTH) = toward(at(c, cell::IVPRTH), target, at(c, cell::ITHRTL) * kFrameSeconds);
+  at(c, cell::ITHCOM) = limited(at(c, cell::ITHCOM) - at(c, cell::IVPRTH), limit);
+}
+
+void goarnd_law(FloatBlock c) {
   const double gamma = flight_path_angle(c);
   const auto synchronise = [&] {
     at(c, cell::IGAGC) = gamma;
-    at(c, cell::IGATHR) = at(c, cell::ITHCOM);
+    at(c, cell::IGATHR) = unprotected_command(c);
     at(c, cell::IGAINT) = 0;
   };
   if (!engaged(c, 16)) {
@@ -121,7 +144,7 @@ void goarnd(FloatBlock c) {
   if (at(c, cell::IGACLB) == 0) {
     if (at(c, cell::IHDTCM) < 0) {
       at(c, cell::ITHCOM) =
-          toward(at(c, cell::ITHCOM), at(c, cell::ITHGA), at(c, cell::ITHRTL) * kFrameSeconds);
+          toward(unprotected_command(c), at(c, cell::ITHGA), at(c, cell::ITHRTL) * kFrameSeconds);
       return;
     }
     at(c, cell::IGACLB) = kSet;
@@ -131,6 +154,13 @@ void goarnd(FloatBlock c) {
   const PitchCommand law = fpa_law(c, at(c, cell::IGAGC), gamma, at(c, cell::IGATHR), at(c, cell::IGAINT));
   at(c, cell::ITHCOM) = law.command;
   at(c, cell::IGAINT) = limited(law.increment + at(c, cell::IGAINT), at(c, cell::ITHCML));
+}
+
+}  // namespace
+
+void goarnd(FloatBlock c) {
+  goarnd_law(c);
+  speed_protection(c);
 }
 
 }  // namespace sharp::avionics_float

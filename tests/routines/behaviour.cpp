@@ -15,25 +15,6 @@ namespace cell = sharp::stl;
 
 namespace {
 
-// The routine run in all three forms; the fixed and 1819A blocks must be identical.
-struct Ran {
-  Block fixed;
-  std::vector<double> floating;
-  double at(int cell_number) const { return physical(fixed, cell_number); }
-  double float_at(int cell_number) const { return floating[static_cast<std::size_t>(cell_number) - 1]; }
-};
-
-Ran run(Emulated& emulated, std::string_view routine, const Block& in) {
-  const harness::RoutineSpec& r = program().routine(routine);
-  Ran ran{run_fixed(r, in), run_float(r, in)};
-  const Block listing = emulated.run(r, in);
-  for (int c = 1; c <= static_cast<int>(in.size()); ++c) {
-    INFO(routine << " cell " << c);
-    REQUIRE(word_of(ran.fixed, c) == word_of(listing, c));
-  }
-  return ran;
-}
-
 // Frames of one routine, each starting from the last one's fixed block.
 std::vector<Ran> frames(Emulated& emulated, std::string_view routine, Block block, int n) {
   std::vector<Ran> all;

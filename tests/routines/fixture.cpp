@@ -105,4 +105,15 @@ std::vector<int> written_cells(const harness::RoutineSpec& routine) {
   return all;
 }
 
+Ran run(Emulated& emulated, std::string_view routine, const Block& in) {
+  const harness::RoutineSpec& r = program().routine(routine);
+  Ran ran{run_fixed(r, in), run_float(r, in)};
+  const Block listing = emulated.run(r, in);
+  for (int c = 1; c <= static_cast<int>(in.size()); ++c) {
+    INFO(routine << " cell " << c);
+    REQUIRE(word_of(ran.fixed, c) == word_of(listing, c));
+  }
+  return ran;
+}
+
 }  // namespace sharp::routines_test

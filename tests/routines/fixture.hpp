@@ -55,6 +55,16 @@ class Emulated {
   emu::CallResult last_;
 };
 
+// A routine run in its three forms from `in`: the fixed block, which the listing's must equal in every
+// cell (a failed REQUIRE), and the float form's physical values.
+struct Ran {
+  Block fixed;
+  std::vector<double> floating;
+  double at(int cell_number) const { return physical(fixed, cell_number); }
+  double float_at(int cell_number) const { return floating[static_cast<std::size_t>(cell_number) - 1]; }
+};
+Ran run(Emulated& emulated, std::string_view routine, const Block& in);
+
 // Every cell the routine names (inputs, outputs, state).
 std::vector<int> named_cells(const harness::RoutineSpec& routine);
 // The cells it writes: outputs and state.

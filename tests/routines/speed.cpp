@@ -20,25 +20,6 @@ constexpr double kKt = 100;  // IASREF = IZC(18) holds the reference's counts at
 const int kReference = cell::IASREF.number;
 const int kReferenceStep = cell::IDZC.first() + 17;
 
-// The routine in its three forms from `in`; the fixed block, after checking the listing's.
-struct Ran {
-  Block fixed;
-  std::vector<double> floating;
-  double at(int c) const { return physical(fixed, c); }
-  double float_at(int c) const { return floating[static_cast<std::size_t>(c) - 1]; }
-};
-
-Ran run(Emulated& emulated, std::string_view routine, const Block& in) {
-  const harness::RoutineSpec& r = program().routine(routine);
-  Ran ran{run_fixed(r, in), run_float(r, in)};
-  const Block listing = emulated.run(r, in);
-  for (int c = 1; c <= static_cast<int>(in.size()); ++c) {
-    INFO(routine << " cell " << c);
-    REQUIRE(word_of(ran.fixed, c) == word_of(listing, c));
-  }
-  return ran;
-}
-
 // Level flight at `kt`, the filter and reference at rest there, the autothrottle in `mode`.
 Block cruise(double kt, double mode) {
   Block b = block_data();

@@ -42,6 +42,8 @@ Block level_flight(double mode) {
   set(b, cell::IHDTCM.number, 0);
   set(b, cell::IVGND.number, 121.6);
   set(b, cell::ITHCOM.number, -4.94);
+  set(b, cell::IVPCMD.number, -4.94);  // the frame's last routine, GOARND's speed protection, keeps it
+  set(b, cell::ICAS.number, 72);       // above the speed protection's IVPROT
   return b;
 }
 
@@ -168,6 +170,7 @@ TEST_CASE("GOARND: pitch up at the command rate while sinking, then the FPA clim
   Block b = level_flight(16);
   set(b, cell::IHDTCM.number, -12.0);
   set(b, cell::ITHCOM.number, -8.0);
+  set(b, cell::IVPCMD.number, -8.0);
   b = frame(emulated, "GOARND", b);
   CHECK(physical(b, cell::ITHCOM.number) == Approx(-8.0 + 3.0 * 0.05).margin(0.5 / 360));
   for (int i = 0; i < 200; ++i) b = frame(emulated, "GOARND", b);
@@ -181,3 +184,48 @@ TEST_CASE("GOARND: pitch up at the command rate while sinking, then the FPA clim
   CHECK(physical(b, cell::IGAGC.number) == 4.0);  // the climb's FPA
 }
 
+
+TEST_CASE("Speed protection: below IVPROT the vertical modes give up pitch, at ITHRTL, and give it back") {
+  // ALTHLD then GOARND (which ends the vertical frame with the protection), level at the reference.
+  Emulated emulated;
+  Block b = level_flight(0);
+  const auto vertical_frame = [&] {
+    for (std::string_view r : {"ALTHLD", "FPAHLD", "GOARND"}) b = frame(emulated, r, b);
+  };
+  vertical_frame();  // synchronised, then altitude hold engaged
+  set(b, cell::IPMODE.number, 6);
+  vertical_frame();
+  const double held = physical(b, cell::ITHCOM.number);
+  CHECK(physical(b, cell::IVPRTH.number) == 0);
+  // 1 kt below 70 kt: 10 deg/kt x 1 kt = 10 deg less, reached at 3 deg/s (0.15 deg a frame).
+  set(b, cell::ICAS.number, 69);
+  vertical_frame();
+  CHECK(physical(b, cell::IVPRTH.number) == Approx(0.15).margin(0.5 / 360));
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(held - 0.15).margin(1.0 / 360));
+  for (int i = 0; i < 80; ++i) vertical_frame();
+  CHECK(physical(b, cell::IVPRTH.number) == Approx(10.0).margin(1.0 / 360));
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(held - 10.0).margin(2.0 / 360));
+  // A change of vertical mode at low speed keeps the protected command: FPA hold synchronised to the
+  // unprotected one, so the reduction is not taken twice.
+  set(b, cell::IPMODE.number, 8);
+  const double before = physical(b, cell::ITHCOM.number);
+  vertical_frame();
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(before).margin(2.0 / 360));
+  // Back above the protection speed the reduction returns to 0 at the same rate.
+  set(b, cell::ICAS.number, 75);
+  for (int i = 0; i < 80; ++i) vertical_frame();
+  CHECK(physical(b, cell::IVPRTH.number) == 0);
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(held).margin(2.0 / 360));
+  // 20 kt and more below: the reduction is at most 2 ITHCML (30 deg), the command at -ITHCML.
+  set(b, cell::ICAS.number, 30);
+  for (int i = 0; i < 220; ++i) vertical_frame();
+  CHECK(physical(b, cell::IVPRTH.number) == Approx(30.0).margin(1.0 / 360));
+  CHECK(physical(b, cell::ITHCOM.number) == -15.0);
+  // No vertical mode: no reduction, ITHCOM untouched.
+  set(b, cell::ITHCOM.number, held);
+  set(b, cell::ICAS.number, 60);
+  set(b, cell::IPMODE.number, 0);
+  b = frame(emulated, "GOARND", b);
+  CHECK(physical(b, cell::IVPRTH.number) == 0);
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(held).margin(2.0 / 360));
+}
