@@ -84,7 +84,8 @@ const ConfigRun& config(const RunResult& r, std::string_view name) {
   return *it;
 }
 
-// Every form within every bound over the whole run; fixed and 1819A identical; the verdict passes.
+// Every form within every bound over the whole run; fixed and 1819A identical; no overflow; every
+// 1819A frame within the 50 ms.
 void check(std::string_view file, const std::vector<Bound>& bounds) {
   INFO(file);
   const Flown f = fly(file);
