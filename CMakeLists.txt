@@ -9,6 +9,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SHARP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHARP_WERROR "Treat warnings as errors" ON)
 
+# A compiler cache, when the machine has one: rebuilding a copy of the tree (the scaffold and
+# tutorial tests build one) then compiles only what differs. Paths are made relative to the tree so
+# that copies share entries.
+find_program(SHARP_CCACHE ccache)
+if(SHARP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_NOHASHDIR=1 ${SHARP_CCACHE})
+endif()
+
 add_library(sharp_options INTERFACE)
 target_compile_options(sharp_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${SHARP_WERROR}>:-Werror>)

@@ -11,6 +11,7 @@ case "$mode" in run|test) ;; *) echo "usage: scripts/setup.sh run|test" >&2; exi
 
 packages=(
   build-essential cmake ninja-build pkg-config
+  ccache                   # a copy of the tree rebuilt by the scaffold and tutorial tests compiles only what differs
   libeigen3-dev libboost-dev libcli11-dev catch2 libfmt-dev nlohmann-json3-dev
   libbenchmark-dev
   libtomlplusplus-dev      # scenario files (toolkit/harness)
