@@ -3,6 +3,7 @@
 add_subdirectory(support)
 add_subdirectory(word)
 add_subdirectory(random)
+add_subdirectory(montecarlo)
 add_subdirectory(fixed)
 add_subdirectory(isa)
 add_subdirectory(image)

@@ -1,0 +1,1 @@
+sharp_test(test_montecarlo statistics.cpp LIBS sharp_montecarlo)
