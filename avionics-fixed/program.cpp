@@ -52,6 +52,10 @@ constexpr std::string_view kIntegralDrift =
     "frames, 40 for two minutes";
 constexpr std::string_view kWashoutDrift =
     "a washout's rounding settles at 0.5 count x its time constant / 50 ms: 50 counts for ITWSHR up to 5 s";
+// The yaw damper's rudder command is IKR times the washout: 50 counts of IWASHR (6.9e-4 deg/s each)
+// times IKR up to 3 are 0.104 deg, 6 counts of IDLRCS, plus the command's own rounding.
+constexpr std::string_view kWashoutCommandDrift =
+    "the rudder command inherits the washout's drift times IKR: 50 counts x 3 = 6 counts of IDLRCS, plus rounding";
 
 constexpr double kMode = -1, kOperate = 1;
 
@@ -224,7 +228,7 @@ harness::RoutineSpec rysas() {
               cells(cell::IDLRAP, -10, 10)};
   r.outputs = {cells(cell::IDLACS), cells(cell::IDLRCS)};
   r.state = {cells(cell::IWASHR, -0.5, 0.5)};
-  r.tolerances = {{"IWASHR", 50, kWashoutDrift}};
+  r.tolerances = {{"IWASHR", 50, kWashoutDrift}, {"IDLRCS", 8, kWashoutCommandDrift}};
   return r;
 }
 

@@ -12,9 +12,10 @@ namespace {
 const std::string kExample = source_path("examples/attitude-hold.toml").string();
 }
 
+// The README's main job: the whole example, as `scripts/setup.sh run` runs it, must pass.
 TEST_CASE("sharp compare runs the example and writes the report", "[cli]") {
   const Scratch s("compare");
-  const auto r = s.sharp("compare '" + kExample + "' --duration 2 --out '" + s.path("report").string() + "'");
+  const auto r = s.sharp("compare '" + kExample + "' --out '" + s.path("report").string() + "'");
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("VERDICT: PASS") != std::string::npos);
