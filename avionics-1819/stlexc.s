@@ -14,6 +14,10 @@ STLEXC   0'0                STOL EXECUTIVE
          RJP'INTEGN
          RJP'INTEGC
          RJP'ENGAGE
+3        NAVIGATION (NAVIGATION.S)
+         RJP'SBLGSN
+         RJP'TACAN
+         RJP'VLDNAV
 3        MODE LOGIC (MODES.S)
          RJP'MODEIL
          RJP'APEXEC

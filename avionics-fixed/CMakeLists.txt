@@ -6,12 +6,15 @@ target_include_directories(sharp_stl PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_stl PUBLIC sharp_common sharp_fixed PRIVATE sharp_options)
 
 add_library(sharp_avionics_fixed latint.cpp limit.cpp integ.cpp clock.cpp engage.cpp modes.cpp input.cpp pitch.cpp roll.cpp vertical.cpp
-  lateral.cpp speed.cpp)
+  lateral.cpp speed.cpp navigation.cpp
+  # sharp new-routine: NEWFI sources above this line (docs/new-routine.md)
+  )
 target_include_directories(sharp_avionics_fixed PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed sharp_stl PRIVATE sharp_options)
 
 # sharp_program: the STOLAND program of routines registered once in three forms (program.hpp).
-add_library(sharp_program program.cpp program_modes.cpp program_vertical.cpp program_lateral.cpp program_speed.cpp)
+add_library(sharp_program program.cpp program_modes.cpp program_vertical.cpp program_lateral.cpp program_speed.cpp
+  program_navigation.cpp program_user.cpp)
 target_include_directories(sharp_program PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_program
   PUBLIC sharp_harness sharp_stl sharp_avionics_fixed sharp_avionics_float sharp_avionics_1819

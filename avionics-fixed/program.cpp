@@ -1,8 +1,10 @@
 #include "avionics-fixed/program.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdlib>
 #include <span>
+#include <string>
 #include <string_view>
 #include <type_traits>
 
@@ -25,6 +27,7 @@
 #include "avionics-float/limit.hpp"
 #include "avionics-float/pitch.hpp"
 #include "avionics-float/roll.hpp"
+#include "support/error.hpp"
 
 namespace sharp::stoland {
 namespace {
@@ -237,6 +240,19 @@ void append(std::vector<std::string_view>& frame, std::vector<harness::RoutineSp
   for (harness::RoutineSpec& r : area.routines) routines.push_back(std::move(r));
 }
 
+// Each added routine right after the one it names, in the order they were added.
+void place(std::vector<std::string_view>& frame, std::vector<harness::RoutineSpec>& routines,
+           std::vector<Placed> placed) {
+  for (Placed& p : placed) {
+    const auto after = std::find(frame.begin(), frame.end(), p.after);
+    if (after == frame.end())
+      throw Error(std::string(p.routine.name) + " is registered after " + std::string(p.after) +
+                  ", which STLEXC does not call");
+    frame.insert(after + 1, p.routine.name);
+    routines.push_back(std::move(p.routine));
+  }
+}
+
 harness::Program build() {
   harness::Program p;
   p.name = "STOLAND";
@@ -244,11 +260,13 @@ harness::Program build() {
   p.routines = {input(),  clock(),  integg(), integn(), integc(), engage(),
                 pitatt(), rolatt(), pitsas(), rysas(),  limit(),  latint()};
   p.frame = {"INPUT", "CLOCK", "INTEGG", "INTEGN", "INTEGC", "ENGAGE"};
+  append(p.frame, p.routines, navigation_area());
   append(p.frame, p.routines, modes_area());
   append(p.frame, p.routines, vertical_area());
   append(p.frame, p.routines, lateral_area());
   for (std::string_view name : {"PITATT", "ROLATT", "PITSAS", "RYSAS"}) p.frame.push_back(name);
   append(p.frame, p.routines, speed_area());
+  place(p.frame, p.routines, user_routines());
   p.executive = "STLEXC";
   const auto sources = avionics_1819::sources();
   p.listing_sources.assign(sources.begin(), sources.end());
@@ -310,7 +328,7 @@ harness::RoutineSpec spec(std::string_view name, std::string_view description,
 
 std::vector<std::pair<int, double>> block_data() {
   std::vector<std::pair<int, double>> all = attitude_block_data();
-  for (Area (*area)() : {&modes_area, &vertical_area, &lateral_area, &speed_area}) {
+  for (Area (*area)() : {&navigation_area, &modes_area, &vertical_area, &lateral_area, &speed_area}) {
     const std::vector<std::pair<int, double>> gains = area().block_data;
     all.insert(all.end(), gains.begin(), gains.end());
   }

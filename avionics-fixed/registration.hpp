@@ -30,6 +30,9 @@ struct Area {
   std::vector<std::pair<int, double>> block_data;
 };
 
+// Called after ENGAGE, before the autopilot areas: the MLS and TACAN solutions and the navaid
+// selection (program_navigation.cpp).
+Area navigation_area();
 // Called after ENGAGE: MODEIL and APEXEC (program_modes.cpp).
 Area modes_area();
 // Called after APEXEC, before PITATT: altitude, flight-path angle, go-around pitch (program_vertical.cpp).
@@ -38,5 +41,13 @@ Area vertical_area();
 Area lateral_area();
 // Called after RYSAS: the autothrottle, its servo loop and the flaps (program_speed.cpp).
 Area speed_area();
+
+// A routine `sharp new-routine` added (program_user.cpp, docs/new-routine.md): STLEXC calls it right
+// after the routine `after` names.
+struct Placed {
+  std::string_view after;
+  harness::RoutineSpec routine;
+};
+std::vector<Placed> user_routines();
 
 }  // namespace sharp::stoland

@@ -56,6 +56,8 @@ std::vector<common::CellSpec> specs() {
 #include "avionics-fixed/stl_vertical_cells.def"
 #include "avionics-fixed/stl_lateral_cells.def"
 #include "avionics-fixed/stl_speed_cells.def"
+#include "avionics-fixed/stl_navigation_cells.def"
+#include "avionics-fixed/stl_user_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY
 #undef STL_CELL

@@ -52,6 +52,8 @@ consteval int aliased(const fixed::CellArray<Q, N>& target, int index) {
 #include "avionics-fixed/stl_vertical_cells.def"
 #include "avionics-fixed/stl_lateral_cells.def"
 #include "avionics-fixed/stl_speed_cells.def"
+#include "avionics-fixed/stl_navigation_cells.def"
+#include "avionics-fixed/stl_user_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY
 #undef STL_CELL

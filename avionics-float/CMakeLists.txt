@@ -10,9 +10,12 @@ add_library(sharp_avionics_float
   latint.cpp
   limit.cpp
   modes.cpp
+  navigation.cpp
   pitch.cpp
   roll.cpp
   speed.cpp
-  vertical.cpp)
+  vertical.cpp
+  # sharp new-routine: NEWFL sources above this line (docs/new-routine.md)
+  )
 target_include_directories(sharp_avionics_float PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_avionics_float PUBLIC sharp_harness sharp_stl PRIVATE sharp_options)

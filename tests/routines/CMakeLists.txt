@@ -1,4 +1,5 @@
-sharp_test(test_routines fixture.cpp equivalence.cpp behaviour.cpp executive.cpp modes.cpp lateral.cpp speed.cpp vertical.cpp
+sharp_test(test_routines fixture.cpp equivalence.cpp behaviour.cpp executive.cpp modes.cpp lateral.cpp speed.cpp vertical.cpp navigation.cpp
+           # sharp new-routine: tests above this line (docs/new-routine.md)
            LIBS sharp_program sharp_asm sharp_emu fmt::fmt)
 target_include_directories(test_routines PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(test_routines PRIVATE SHARP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

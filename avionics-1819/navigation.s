@@ -1,0 +1,432 @@
+3*****
+3
+3 SBLGSN, THE MLS POSITION SOLUTION (SECTION 5.2 (3)), IN THE CORRECTED
+3 SCALING. WITH THE AZIMUTH AND DME VALID: TANAZ = TAN AZ, TANEL = TAN EL2
+3 (0 WITH EL2 NOT VALID), A = 1 + TANAZ**2 + TANEL**2 (2**16 PER UNIT),
+3 D = (HMEL - HMAZ)/16 + (XMEL - XMAZ) X TANEL (OR (HMLS - HMAZ)/16), B = D X
+3 TANEL, S = SQRT(B**2 + (R X A) X R - (D X A) X D) = SQRT(B**2 - AC) IN THE
+3 36-BIT ACCUMULATOR, X_R = (B - S) X 2**16/A, XMLS = XMAZ + X_R, YMLS =
+3 YMAZ - X_R X TANAZ, AND WITH EL2 VALID HMLS = HMEL + TANEL X SQRT((XMEL -
+3 XMLS)**2 + (YMEL - YMLS)**2), DS14 SET. DISTANCES 1/4 PER FT, HEIGHTS 4
+3 PER FT. THE HISTORICAL SCALING (C AND B**2 AT 2**-15, THE ROOT AT 2**-6)
+3 IS NEWFI ONLY: DOCS/NAVIGATION.MD.
+3
+         BANK'1
+         ORG'07000
+         ROUTINE
+SBLGSN   0'0                MLS POSITION SOLUTION
+         ENTAL'AZVAL
+         JPALZ'SBOUT        NO AZIMUTH: NO FIX
+         ENTAL'DMVAL
+         JPALZ'SBOUT        NO DME: NO FIX
+         ENTAL'AZMLS
+         RJP'TANGNT
+         STRAL'TANAZ
+         ENTAL'ELVAL
+         JPALZ'SBNOEL
+         ENTAL'ELMLS
+         RJP'TANGNT
+         STRAL'TANEL
+         ENTAL'XMEL         D ON THE ELEVATION LINE AT THE DME SITE
+         SUBAL'XMAZ
+         MULAL'TANEL
+         RSHA'16
+         STRAL'NVTMP
+         ENTAL'HMEL
+         SUBAL'HMAZ
+         RSHAL'4
+         ADDAL'NVTMP
+         STRAL'SBD
+         JP'SBTERM
+SBNOEL   STRZ'TANEL         NO EL2: D FROM THE HELD HEIGHT
+         ENTAL'HMLS
+         SUBAL'HMAZ
+         RSHAL'4
+         STRAL'SBD
+SBTERM   ENTAL'TANEL        A = 1 + TANAZ**2 + TANEL**2
+         MULAL'TANEL
+         RSHA'16
+         STRAL'NVTMP
+         ENTAL'TANAZ
+         MULAL'TANAZ
+         RSHA'16
+         ADDAL'NVTMP
+         ADDAL'NV64K
+         STRAL'SBA
+         ENTAL'SBD          B = D X TANEL
+         MULAL'TANEL
+         RSHA'16
+         STRAL'SBB
+         ENTAL'DMMLS        R X A
+         MULAL'SBA
+         RSHA'16
+         STRAL'NVAR
+         ENTAL'SBD          D X A
+         MULAL'SBA
+         RSHA'16
+         MULAL'SBD          (D X A) X D
+         STRAL'NVT2
+         STRAU'NVT2+1
+         ENTAL'NVAR
+         MULAL'DMMLS        (R X A) X R
+         STRAL'NVT1
+         STRAU'NVT1+1
+         ENTAL'SBB
+         MULAL'SBB
+         ADDA'NVT1
+         SUBA'NVT2          B**2 - AC
+         RJP'SQRT
+         STRAL'SBS
+         ENTAL'SBB          X_R = (B - S) X 2**16/A
+         SUBAL'SBS
+         MULAL'NV64K
+         DIVAL'SBA
+         STRAL'NVXR
+         ENTAL'XMAZ
+         ADDAL'NVXR
+         STRAL'XMLS
+         ENTAL'NVXR
+         MULAL'TANAZ
+         RSHA'16
+         STRAL'NVTMP
+         ENTAL'YMAZ
+         SUBAL'NVTMP
+         STRAL'YMLS
+         ENTAL'ELVAL
+         JPALNZ'SBHGT
+         STRZ'DS14          NO EL2: THE HEIGHT HELD
+SBOUT    IJP'SBLGSN
+SBHGT    ENTALK'-1
+         STRAL'DS14
+         ENTAL'YMEL         THE HORIZONTAL RANGE FROM EL2
+         SUBAL'YMLS
+         STRAL'NVTMP
+         MULAL'NVTMP
+         STRAL'NVT1
+         STRAU'NVT1+1
+         ENTAL'XMEL
+         SUBAL'XMLS
+         STRAL'NVTMP
+         MULAL'NVTMP
+         ADDA'NVT1
+         RJP'SQRT
+         MULAL'TANEL        ITS RISE, 4 PER FT
+         RSHA'12
+         STRAL'NVTMP
+         ENTAL'HMEL
+         ADDAL'NVTMP
+         STRAL'HMLS
+         IJP'SBLGSN
+3*****
+3
+3 TANGNT: AL = TAN OF THE ANGLE IN AL (360 PER DEG), 2**16 PER UNIT. THE
+3 ANGLE LIMITED TO 45 DEG, X = ANGLE X 2**16/20626 (RAD), S = X**2, TAN = X
+3 (1 + S/3 + 2S**2/15 + 17S**3/315 + 62S**4/2835) BY HORNER, EVERY PRODUCT
+3 SHIFTED 16 (TRUNCATED).
+3
+         ROUTINE
+TANGNT   0'0                TANGENT
+         ENTAU'NV16200
+         RJP'LIMIT
+         MULAL'NV64K
+         DIVAL'NV20626
+         STRAL'TGX          X IN RAD
+         MULAL'TGX
+         RSHA'16
+         STRAL'TGS          S = X**2
+         MULAL'TGC4
+         RSHA'16
+         ADDAL'TGC3
+         MULAL'TGS
+         RSHA'16
+         ADDAL'TGC2
+         MULAL'TGS
+         RSHA'16
+         ADDAL'TGC1
+         MULAL'TGS
+         RSHA'16
+         ADDAL'NV64K
+         MULAL'TGX
+         RSHA'16
+         IJP'TANGNT
+3*****
+3
+3 SQRT: AL = SQRT(A) ROUNDED, A A 36-BIT VALUE. NEWTON'S Y = (Y + A/Y)/2
+3 FROM 65535 UNTIL IT NO LONGER DECREASES, THEN Y + 1 WHEN A - Y**2 .GT. Y.
+3 A NEGATIVE: 0. A AT OR ABOVE
+3 2**31 (AU .GE. 8192): 131071, THE LARGEST WORD (SQRTOV).
+3
+         ROUTINE
+SQRT     0'0                SQUARE ROOT
+         STRAL'SQN
+         STRAU'SQN+1
+         ENTAL'SQN+1
+         JPALNG'SQZERO      NEGATIVE
+         CMAL'SQ8192
+         JPALP'SQRTOV       2**31 OR MORE
+         ENTAL'SQ64K1
+         STRAL'SQY
+SQLOOP   ENTAU'SQN+1
+         ENTAL'SQN
+         DIVAL'SQY
+         ADDAL'SQY
+         RSHAL'1
+         CMAL'SQY
+         JPALP'SQDONE       NO LONGER DECREASING
+         STRAL'SQY
+         JPALNZ'SQLOOP
+SQZERO   ENTALK'0
+         IJP'SQRT
+SQDONE   ENTAL'SQY          ROUNDED: Y + 1 WHEN A - Y**2 .GT. Y
+         MULAL'SQY
+         STRAL'SQY2
+         STRAU'SQY2+1
+         ENTAU'SQN+1
+         ENTAL'SQN
+         SUBA'SQY2          A - Y**2, 0 TO 2Y
+         ADDALK'-1
+         CMAL'SQY
+         JPALP'SQUP
+         ENTAL'SQY
+         IJP'SQRT
+SQUP     ENTAL'SQY
+         ADDALK'1
+         IJP'SQRT
+SQRTOV   ENTAL'SQMAX
+         IJP'SQRT
+3*****
+3
+3 TACAN: WITH DS12 AND DS13 CLEAR, BETA = TCBRG - RWHDG TO +-180 DEG,
+3 TCSIN, TCCOS = SINCOS(BETA), TCHOR = 4 SQRT((TCRNG/4)**2 - ((HCG - HTAC)/
+3 64)**2) (THE SQUARES IN 16 FT COUNTS), XTCN = XTAC + TCHOR X TCCOS, YTCN =
+3 YTAC + TCHOR X TCSIN (2**15 PER UNIT, SHIFTED 15).
+3
+         ROUTINE
+TACAN    0'0                TACAN POSITION
+         ENTAL'DS12
+         JPALNZ'TCOUT       BEARING NOT VALID
+         ENTAL'DS13
+         JPALNZ'TCOUT       RANGE NOT VALID
+         ENTAL'TCBRG
+         SUBAL'RWHDG
+         STRAL'TCBETA
+         ENTAL'NV180
+         CMAL'TCBETA
+         JPALNG'TCLESS      ABOVE 180 DEG: ONE TURN LESS
+         ENTAL'TCBETA
+         CMAL'NVM180
+         JPALNG'TCMORE      BELOW -180 DEG: ONE TURN MORE
+         JP'TCTRIG
+TCLESS   ENTAL'TCBETA
+         SUBAL'NV360
+         STRAL'TCBETA
+         JP'TCTRIG
+TCMORE   ENTAL'TCBETA
+         ADDAL'NV360
+         STRAL'TCBETA
+TCTRIG   ENTAL'TCBETA
+         RJP'SINCOS
+         STRAL'TCSIN
+         STRAU'TCCOS
+         ENTAL'HCG          THE RISE ABOVE THE STATION, 16 FT COUNTS
+         SUBAL'HTAC
+         RSHAL'6
+         STRAL'NVTMP
+         MULAL'NVTMP
+         STRAL'NVT2
+         STRAU'NVT2+1
+         ENTAL'TCRNG        THE RANGE, 16 FT COUNTS
+         RSHAL'2
+         STRAL'NVTMP
+         MULAL'NVTMP
+         SUBA'NVT2
+         RJP'SQRT
+         LSHAL'2
+         STRAL'TCHOR        THE HORIZONTAL RANGE
+         MULAL'TCCOS
+         RSHA'15
+         STRAL'NVTMP
+         ENTAL'XTAC
+         ADDAL'NVTMP
+         STRAL'XTCN
+         ENTAL'TCHOR
+         MULAL'TCSIN
+         RSHA'15
+         STRAL'NVTMP
+         ENTAL'YTAC
+         ADDAL'NVTMP
+         STRAL'YTCN
+TCOUT    IJP'TACAN
+3*****
+3
+3 SINCOS: AL = SIN, AU = COS OF THE ANGLE IN AL (360 PER DEG, -180 TO 180
+3 DEG), 2**15 PER UNIT. ON 0..90 DEG, X IN RAD AT 2**15 AND S = X**2: SIN =
+3 X (1 - S/6 (1 - S/20 (1 - S/42 (1 - S/72)))), COS = 1 - S/2 (1 - S/12 (1 -
+3 S/30 (1 - S/56 (1 - S/90)))), EACH FACTOR 1 - (S X T, SHIFTED 15)/K; THEN
+3 SIGNED BY QUADRANT.
+3
+         ROUTINE
+SINCOS   0'0                SINE AND COSINE
+         STRAL'SCANG
+         JPALP'SCPOS
+         CPAL
+SCPOS    STRAL'SCABS        THE ANGLE'S MAGNITUDE
+         STRZ'SCOBT
+         ENTAL'NV90
+         CMAL'SCABS
+         JPALP'SCQUAD       AT MOST 90 DEG
+         ENTALK'-1
+         STRAL'SCOBT        OBTUSE: 180 DEG LESS IT
+         ENTAL'NV180
+         SUBAL'SCABS
+         STRAL'SCABS
+SCQUAD   ENTAL'SCABS
+         MULAL'NV32K
+         DIVAL'NV20626
+         STRAL'SCX          X IN RAD AT 2**15
+         MULAL'SCX
+         RSHA'15
+         STRAL'SCS          S = X**2
+         ENTAL'NV32K
+         STRAL'SCT
+         ENTALK'72          THE SINE'S FACTORS, INNERMOST FIRST
+         RJP'SCFAC
+         ENTALK'42
+         RJP'SCFAC
+         ENTALK'20
+         RJP'SCFAC
+         ENTALK'6
+         RJP'SCFAC
+         ENTAL'SCX
+         MULAL'SCT
+         RSHA'15
+         STRAL'SCSIN
+         ENTAL'NV32K
+         STRAL'SCT
+         ENTALK'90          THE COSINE'S FACTORS
+         RJP'SCFAC
+         ENTALK'56
+         RJP'SCFAC
+         ENTALK'30
+         RJP'SCFAC
+         ENTALK'12
+         RJP'SCFAC
+         ENTALK'2
+         RJP'SCFAC
+         ENTAL'SCOBT
+         JPALZ'SCSIGN
+         ENTAL'SCT
+         CPAL
+         STRAL'SCT
+SCSIGN   ENTAL'SCANG
+         JPALZ'SCDONE
+         JPALP'SCDONE
+         ENTAL'SCSIN
+         CPAL
+         STRAL'SCSIN
+SCDONE   ENTAU'SCT
+         ENTAL'SCSIN
+         IJP'SINCOS
+3
+3 SCFAC: SCT = 1 - (SCS X SCT, SHIFTED 15)/K, K IN AL (2**15 PER UNIT).
+3
+SCFAC    0'0
+         STRAL'SCK
+         ENTAL'SCS
+         MULAL'SCT
+         RSHA'15
+         DIVAL'SCK
+         STRAL'NVTMP
+         ENTAL'NV32K
+         SUBAL'NVTMP
+         STRAL'SCT
+         IJP'SCFAC
+3*****
+3
+3 VLDNAV: MLSTRY (MLSOK = AZVAL AND DMVAL; MLSTM COUNTS ITS FRAMES TO
+3 MLSDL), TACTRY (TACOK = NEITHER DS12 NOR DS13), THEN THE NAVAID: NAVSL 2
+3 (MLS) WITH MLSOK AND MLSTM AT MLSDL, ELSE 1 (TACAN) WITH TACOK, ELSE 0
+3 AND DRFLG SET (DEAD RECKONING).
+3
+         ROUTINE
+VLDNAV   0'0                NAVAID VALIDITY AND SELECTION
+         ENTAL'AZVAL
+         JPALZ'VNNOML
+         ENTAL'DMVAL
+         JPALZ'VNNOML
+         ENTALK'-1
+         STRAL'MLSOK
+         ENTAL'MLSTM
+         CMAL'MLSDL
+         JPALP'VNTAC        COUNTED TO MLSDL
+         ADDALK'1
+         STRAL'MLSTM
+         JP'VNTAC
+VNNOML   STRZ'MLSOK
+         STRZ'MLSTM
+VNTAC    STRZ'TACOK
+         ENTAL'DS12
+         JPALNZ'VNSEL       BEARING NOT VALID
+         ENTAL'DS13
+         JPALNZ'VNSEL       RANGE NOT VALID
+         ENTALK'-1
+         STRAL'TACOK
+VNSEL    STRZ'DRFLG
+         ENTAL'MLSOK
+         JPALZ'VNTRY
+         ENTAL'MLSTM
+         CMAL'MLSDL
+         JPALNG'VNTRY
+         ENTALK'2           MLS
+         STRAL'NAVSL
+         IJP'VLDNAV
+VNTRY    ENTAL'TACOK
+         JPALZ'VNDR
+         ENTALK'1           TACAN
+         STRAL'NAVSL
+         IJP'VLDNAV
+VNDR     STRZ'NAVSL         DEAD RECKONING
+         ENTALK'-1
+         STRAL'DRFLG
+         IJP'VLDNAV
+3*****
+3
+3 CONSTANTS AND WORKING STORAGE. THE DOUBLE WORDS (ADDA, SUBA) AT EVEN
+3 ADDRESSES.
+3
+         ORG'07600
+NVT1     RES'2
+NVT2     RES'2
+SQN      RES'2
+SQY2     RES'2
+NVTMP    RES'1
+NVAR     RES'1
+NVXR     RES'1
+TGX      RES'1
+TGS      RES'1
+SQY      RES'1
+TCBETA   RES'1
+SCANG    RES'1
+SCABS    RES'1
+SCOBT    RES'1
+SCX      RES'1
+SCS      RES'1
+SCT      RES'1
+SCSIN    RES'1
+SCK      RES'1
+NV64K    CON'65536          2**16
+NV32K    CON'32768          2**15
+NV90     CON'32400          90 DEG AT 360 PER DEG
+NV180    CON'64800          180 DEG
+NVM180   CON'-64800         -180 DEG
+NV360    CON'129600         360 DEG
+NV16200  CON'16200          45 DEG AT 360 PER DEG
+NV20626  CON'20626          360 PER DEG X 57.2958 DEG PER RAD
+TGC1     CON'21845          1/3 X 2**16
+TGC2     CON'8738           2/15 X 2**16
+TGC3     CON'3537           17/315 X 2**16
+TGC4     CON'1433           62/2835 X 2**16
+SQ8192   CON'8192           2**31 IN AU
+SQ64K1   CON'65535          NEWTON'S FIRST Y
+SQMAX    CON'131071         THE LARGEST WORD
+3*****

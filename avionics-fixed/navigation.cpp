@@ -1,0 +1,10 @@
+#include "avionics-fixed/navigation.hpp"
+
+namespace sharp::avionics_fixed {
+
+SHARP_NEWFI_INSTANTIATE(sblgsn);
+SHARP_NEWFI_INSTANTIATE(sblgsn_historical);
+SHARP_NEWFI_INSTANTIATE(vldnav);
+SHARP_NEWFI_INSTANTIATE(tacan);
+
+}  // namespace sharp::avionics_fixed

@@ -1,0 +1,132 @@
+// The navigation area (docs/navigation.md): the MLS position solution SBLGSN (section 5.2 (3)), the
+// TACAN position (section 5.2 (2)) and the navaid validity and selection VLDNAV (MLSTRY, TACTRY;
+// section 3.3 (6)), registered in their three forms, their place in STLEXC's frame (after ENGAGE,
+// before the autopilot areas) and the navaid sites as BLOCK DATA, taken from the one Airfield the
+// aircraft side's NAVMLS and VORTC are built from.
+#include <numbers>
+#include <string_view>
+#include <vector>
+
+#include "aircraft/environment/airfield.hpp"
+#include "avionics-fixed/navigation.hpp"
+#include "avionics-fixed/registration.hpp"
+#include "avionics-float/navigation.hpp"
+#include "support/error.hpp"
+
+namespace sharp::stoland {
+namespace {
+
+namespace cell = sharp::stl;
+namespace fx = sharp::avionics_fixed;
+namespace fl = sharp::avionics_float;
+using harness::cells;
+
+constexpr Files kNavigation{"avionics-float/navigation.cpp", "avionics-fixed/navigation.hpp",
+                            "avionics-1819/navigation.s"};
+
+// Float against fixed, single calls over the vectors' intervals (docs/navigation.md, "Validation").
+constexpr std::string_view kTangentTruncation =
+    "TANGNT truncates x, s and each Horner step toward zero (a count each), and 20626 counts per rad rounds "
+    "20626.48: up to 4 counts of 2**-16";
+constexpr std::string_view kQuadraticTruncation =
+    "A and the partial products R A and D A are truncated to the count; TE's counts reach D and B through the "
+    "elevation run: a few counts of 1/4 ft";
+constexpr std::string_view kHeightTruncation =
+    "HMLS = HMEL + TE x the horizontal range: TE's 4 counts of 2**-16 over 60000 ft are 3.7 ft, the range's "
+    "counts times TE another 1 ft; 4 per ft: 25 counts";
+
+harness::RoutineSpec sblgsn() {
+  harness::RoutineSpec r =
+      spec("SBLGSN",
+           "MLS azimuth, EL2 and DME to runway x, y, h: X_R = (B - SQRT(B**2 - AC))/A (section 5.2 (3)), in "
+           "the corrected scaling",
+           &fl::sblgsn, SHARP_FIXED_FORM(fx::sblgsn), kNavigation);
+  r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IELVAL, kDiscrete, 0),
+              cells(cell::IDMVAL, kDiscrete, 0), cells(cell::IAZMLS, -30, 30),
+              cells(cell::IELMLS, 1, 12),        cells(cell::IDMMLS, 1500, 60000),
+              cells(cell::IXMAZ),                cells(cell::IYMAZ),
+              cells(cell::IHMAZ),                cells(cell::IXMEL),
+              cells(cell::IYMEL),                cells(cell::IHMEL)};
+  r.outputs = {cells(cell::ITANAZ), cells(cell::ITANEL), cells(cell::ISBA), cells(cell::ISBD),
+               cells(cell::ISBB),   cells(cell::ISBS),   cells(cell::IXMLS), cells(cell::IYMLS),
+               cells(cell::IDS14)};
+  r.state = {cells(cell::IHMLS, 0, 2000)};
+  r.tolerances = {{"ITANAZ", 4, kTangentTruncation},   {"ITANEL", 4, kTangentTruncation},
+                  {"ISBA", 4, kTangentTruncation},     {"ISBD", 2, kQuadraticTruncation},
+                  {"ISBB", 2, kQuadraticTruncation},   {"ISBS", 3, kQuadraticTruncation},
+                  {"IXMLS", 3, kQuadraticTruncation},  {"IYMLS", 4, kQuadraticTruncation},
+                  {"IHMLS", 25, kHeightTruncation}};
+  return r;
+}
+
+constexpr std::string_view kTrigTruncation =
+    "SINCOS truncates x, s and each factor's product and quotient (a count of 2**-15 each): up to 3 counts";
+constexpr std::string_view kTacanTruncation =
+    "the squares in 16 ft counts (the range and the rise truncated by up to 16 ft, the root rounded): up to 5 "
+    "counts of 4 ft in the horizontal range";
+constexpr std::string_view kTacanPositionTruncation =
+    "the horizontal range's 5 counts and SINCOS's 3 counts of 2**-15 over 180000 ft (4 ft): 5.5 counts seen";
+
+harness::RoutineSpec tacan() {
+  harness::RoutineSpec r =
+      spec("TACAN",
+           "TACAN bearing and slant range to runway x, y: the horizontal range from the height above the "
+           "station, resolved on the bearing from the runway axis",
+           &fl::tacan, SHARP_FIXED_FORM(fx::tacan), kNavigation);
+  r.inputs = {cells(cell::IDS12, kDiscrete, 0), cells(cell::IDS13, kDiscrete, 0), cells(cell::ITCBRG, 0, 359.9),
+              cells(cell::ITCRNG, 3000, 180000), cells(cell::IHCG, 0, 3000), cells(cell::IXTAC),
+              cells(cell::IYTAC), cells(cell::IHTAC), cells(cell::IRWHDG)};
+  r.outputs = {cells(cell::ITCSIN), cells(cell::ITCCOS), cells(cell::ITCHOR), cells(cell::IXTCN),
+               cells(cell::IYTCN)};
+  r.tolerances = {{"ITCSIN", 3, kTrigTruncation}, {"ITCCOS", 3, kTrigTruncation},
+                  {"ITCHOR", 5, kTacanTruncation}, {"IXTCN", 7, kTacanPositionTruncation},
+                  {"IYTCN", 7, kTacanPositionTruncation}};
+  return r;
+}
+
+harness::RoutineSpec vldnav() {
+  harness::RoutineSpec r =
+      spec("VLDNAV",
+           "Navaid validity (MLSTRY, TACTRY) and selection: MLS usable for IMLSDL frames, else TACAN, else "
+           "dead reckoning",
+           &fl::vldnav, SHARP_FIXED_FORM(fx::vldnav), kNavigation);
+  r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IDMVAL, kDiscrete, 0),
+              cells(cell::IDS12, kDiscrete, 0),  cells(cell::IDS13, kDiscrete, 0),
+              cells(cell::IMLSDL, 0, 60)};
+  r.outputs = {cells(cell::IMLSOK), cells(cell::ITACOK), cells(cell::INAVSL), cells(cell::IDRFLG)};
+  r.state = {cells(cell::IMLSTM, 0, 60)};
+  return r;
+}
+
+constexpr double kDegPerRad = 180 / std::numbers::pi;
+
+// The MLS sites as SBLGSN takes them (the azimuth and DME collocated, heights up), and the TACAN
+// station and runway heading as TACAN takes them: the aircraft side's, so that they cannot differ.
+std::vector<std::pair<int, double>> navigation_block_data() {
+  const aircraft::environment::Airfield field = aircraft::environment::stoland_airfield();
+  const aircraft::environment::MlsSites& mls = field.mls;
+  if (mls.azimuth.position_ft != mls.dme.position_ft)
+    throw Error("SBLGSN: the MLS azimuth and DME antennas are not collocated, as its solution assumes");
+  const auto& el2 = mls.elevation[aircraft::environment::kEl2].position_ft;
+  return {
+      {cell::IXMAZ.number, mls.azimuth.position_ft.x()},
+      {cell::IYMAZ.number, mls.azimuth.position_ft.y()},
+      {cell::IHMAZ.number, -mls.azimuth.position_ft.z()},
+      {cell::IXMEL.number, el2.x()},
+      {cell::IYMEL.number, el2.y()},
+      {cell::IHMEL.number, -el2.z()},
+      {cell::IMLSDL.number, 40.0},  // 2 s (gnc-notes C4)
+      {cell::IXTAC.number, field.tacan.position_ft.x()},
+      {cell::IYTAC.number, field.tacan.position_ft.y()},
+      {cell::IHTAC.number, -field.tacan.position_ft.z()},
+      {cell::IRWHDG.number, field.runway_heading_mag_rad * kDegPerRad},
+  };
+}
+
+}  // namespace
+
+Area navigation_area() {
+  return {{sblgsn(), tacan(), vldnav()}, {"SBLGSN", "TACAN", "VLDNAV"}, navigation_block_data()};
+}
+
+}  // namespace sharp::stoland

@@ -1,0 +1,27 @@
+// The routines `sharp new-routine` adds (docs/new-routine.md): each one's registration in its three
+// forms and its place in STLEXC's frame, right after the routine it names. The command inserts at
+// the marker comments below; edit a routine's cell intervals, tolerances and exceptions here once its
+// law is written.
+#include <vector>
+
+#include "avionics-fixed/registration.hpp"
+#include "avionics-fixed/stl.hpp"
+// sharp new-routine: includes above this line
+
+namespace sharp::stoland {
+namespace {
+
+namespace cell = sharp::stl;
+using harness::cells;
+
+// sharp new-routine: registrations above this line
+
+}  // namespace
+
+std::vector<Placed> user_routines() {
+  std::vector<Placed> placed;
+  // sharp new-routine: places above this line
+  return placed;
+}
+
+}  // namespace sharp::stoland

@@ -1,0 +1,90 @@
+#include "avionics-float/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "avionics-fixed/navigation.hpp"
+#include "avionics-float/block.hpp"
+
+namespace sharp::avionics_float {
+
+namespace {
+
+namespace cell = stl;
+
+// TANGNT's limit: the angle at most 45 deg either way.
+constexpr double kTangentLimitDeg = 45;
+
+double tangent(double angle_deg) { return std::tan(limited(angle_deg, kTangentLimitDeg) / kDegPerRad); }
+
+bool mls_usable(FloatBlock c) { return at(c, cell::IAZVAL) != 0 && at(c, cell::IDMVAL) != 0; }
+
+// A, D and B of the quadratic; whether EL2 is used.
+bool quadratic_terms(FloatBlock c) {
+  const bool elevation = at(c, cell::IELVAL) != 0;
+  const double ta = tangent(at(c, cell::IAZMLS));
+  const double te = elevation ? tangent(at(c, cell::IELMLS)) : 0;
+  at(c, cell::ITANAZ) = ta;
+  at(c, cell::ITANEL) = te;
+  at(c, cell::ISBA) = 1 + ta * ta + te * te;
+  const double d = elevation
+                       ? at(c, cell::IHMEL) - at(c, cell::IHMAZ) + te * (at(c, cell::IXMEL) - at(c, cell::IXMAZ))
+                       : at(c, cell::IHMLS) - at(c, cell::IHMAZ);
+  at(c, cell::ISBD) = d;
+  at(c, cell::ISBB) = d * te;
+  return elevation;
+}
+
+}  // namespace
+
+void sblgsn(FloatBlock c) {
+  if (!mls_usable(c)) return;
+  const bool elevation = quadratic_terms(c);
+  const double a = at(c, cell::ISBA), b = at(c, cell::ISBB), d = at(c, cell::ISBD);
+  const double r = at(c, cell::IDMMLS);
+  const double root = std::sqrt(std::max(0.0, b * b - a * (d * d - r * r)));
+  at(c, cell::ISBS) = root;
+  const double xr = (b - root) / a;  // X_R, the approach-side root
+  at(c, cell::IXMLS) = at(c, cell::IXMAZ) + xr;
+  at(c, cell::IYMLS) = at(c, cell::IYMAZ) - xr * at(c, cell::ITANAZ);
+  at(c, cell::IDS14) = elevation ? kSet : 0;
+  if (!elevation) return;
+  const double horizontal =
+      std::hypot(at(c, cell::IXMEL) - at(c, cell::IXMLS), at(c, cell::IYMEL) - at(c, cell::IYMLS));
+  at(c, cell::IHMLS) = at(c, cell::IHMEL) + horizontal * at(c, cell::ITANEL);
+}
+
+void tacan(FloatBlock c) {
+  if (at(c, cell::IDS12) != 0 || at(c, cell::IDS13) != 0) return;
+  double beta = at(c, cell::ITCBRG) - at(c, cell::IRWHDG);
+  if (beta > 180) beta -= 360;
+  if (beta < -180) beta += 360;
+  at(c, cell::ITCSIN) = std::sin(beta / kDegPerRad);
+  at(c, cell::ITCCOS) = std::cos(beta / kDegPerRad);
+  const double range = at(c, cell::ITCRNG), rise = at(c, cell::IHCG) - at(c, cell::IHTAC);
+  const double horizontal = std::sqrt(std::max(0.0, range * range - rise * rise));
+  at(c, cell::ITCHOR) = horizontal;
+  at(c, cell::IXTCN) = at(c, cell::IXTAC) + horizontal * at(c, cell::ITCCOS);
+  at(c, cell::IYTCN) = at(c, cell::IYTAC) + horizontal * at(c, cell::ITCSIN);
+}
+
+void vldnav(FloatBlock c) {
+  const bool mls = mls_usable(c);
+  const double delay = at(c, cell::IMLSDL);
+  at(c, cell::IMLSOK) = mls ? kSet : 0;
+  const double frames = at(c, cell::IMLSTM);
+  at(c, cell::IMLSTM) = mls ? (frames < delay ? frames + 1 : frames) : 0;
+  const bool tacan = at(c, cell::IDS12) == 0 && at(c, cell::IDS13) == 0;
+  at(c, cell::ITACOK) = tacan ? kSet : 0;
+  at(c, cell::IDRFLG) = 0;
+  if (mls && at(c, cell::IMLSTM) >= delay) {
+    at(c, cell::INAVSL) = avionics_fixed::kMls;
+  } else if (tacan) {
+    at(c, cell::INAVSL) = avionics_fixed::kTacan;
+  } else {
+    at(c, cell::INAVSL) = avionics_fixed::kDeadReckoning;
+    at(c, cell::IDRFLG) = kSet;
+  }
+}
+
+}  // namespace sharp::avionics_float

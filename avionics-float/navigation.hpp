@@ -1,0 +1,14 @@
+#pragma once
+// SBLGSN (the MLS position solution), TACAN (bearing and range to runway x, y) and VLDNAV (MLSTRY, TACTRY, the navaid selection) in float form:
+// avionics-fixed/navigation.hpp's laws in physical units (deg, ft), with the exact tangent and
+// square root. The float SBLGSN is the 360 version's rewrite of section 5.2 (3): one form, no scaling.
+
+#include "harness/routine.hpp"
+
+namespace sharp::avionics_float {
+
+void sblgsn(harness::FloatBlock c);
+void tacan(harness::FloatBlock c);
+void vldnav(harness::FloatBlock c);
+
+}  // namespace sharp::avionics_float
