@@ -60,8 +60,15 @@ harness::RoutineSpec althld() {
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), mode_near(6), cells(cell::IALCAP, kDiscrete, 0),
               cells(cell::IALTSA, 0, 5000),     kAltitude,    kRate,
               cells(cell::IKALTO, 0, 0.2),      cells(cell::IKAH1, 0, 1), cells(cell::IKGALT, 0, 0.0003),
-              kCommandLimit,                    kUnprotected};
-  r.state = {kCommand, cells(cell::IALTRF, 0, 5000), cells(cell::IALTHR, -20, 20), cells(cell::IALTIN, -10, 10)};
+              kCommandLimit,                    kUnprotected,
+              // The backside: flaps on both sides of the threshold, the speed modes and others, the
+              // speed error and rate TASS left, the gains up to twice the BLOCK DATA's.
+              cells(cell::IDLFLP, 0, 40),       cells(cell::IBKFLP, 20, 45), cells(cell::IATENG, 2, 5),
+              cells(cell::IVCERR, -20, 20),     cells(cell::IASDOT, -0.2, 0.2), cells(cell::IKBV, 0, 1),
+              cells(cell::IKBVD, 0, 60),        cells(cell::IKBVI, 0, 0.005), cells(cell::ITHRTE, -15, 15),
+              cells(cell::IKBX, 0, 0.3),        cells(cell::IKBH, 0, 3)};
+  r.state = {kCommand, cells(cell::IALTRF, 0, 5000), cells(cell::IALTHR, -20, 20), cells(cell::IALTIN, -10, 10),
+             cells(cell::IBKSID, kDiscrete, 0)};
   r.tolerances = drifting({"IALTHR", "IALTIN"});
   return r;
 }
@@ -164,6 +171,13 @@ std::vector<std::pair<int, double>> vertical_block_data() {
       // SPEED PROTECTION (ALL FIVE LAWS): BELOW 70 KT, 10 DEG LESS PITCH PER KT OF DEFICIT
       {cell::IVPROT.number, 70.0},  // kt: 1.08 x the 65 kt flaps-40 stall, docs/autopilot-vertical.md
       {cell::IKVPR.number, 10.0},   // deg per kt
+      // THE BACKSIDE OF THE ALTITUDE HOLD FROM FLAPS 30 ON: THE ELEVATOR ON THE SPEED (GNC-NOTES C8, C9)
+      {cell::IBKFLP.number, 30.0},             // deg of flap: flaps 40 flies the backside, 0 to 25 the frontside
+      {cell::IKBV.number, 0.25},               // deg per kt
+      {cell::IKBVD.number, 1.5 * 19.0626},     // deg per g: 1.5 deg per kt/s
+      {cell::IKBVI.number, 0.02 * 0.05},       // deg per kt per frame: 0.02 deg/(kt s)
+      {cell::IKBX.number, 0.12},               // deg per deg: the trims' d theta / d PCLP at 72 kt
+      {cell::IKBH.number, 1.5},                // of the altitude term: docs/autopilot-vertical.md
   };
 }
 

@@ -11,6 +11,11 @@
 //   ALTHLD  E = LIMIT(IALTRF - IZCG, 250 ft),  P = IKALTO E - IKAH1 IHDTCM,  I += IKGALT E at 16 times
 //           the resolution (IALTIN, limited to 10 deg), I/16 in the command
 //           (not engaged, IALTRF follows IZCG, or is IALTSA once ALTSEL has captured it: IALCAP)
+//           THE BACKSIDE (IBKSID set while IDLFLP >= IBKFLP and IATENG is 3, IAS hold): the elevator
+//           on the speed, P = IKBVD IASDOT/10000 - IKBV IVCERR/1000 + IKBH (the P above)/1000,
+//           I += IKBX ITHRTE/1000 - RND(IKBVI IVCERR) (the throttle's crossfeed, the speed integral);
+//           TASS's throttle holds IALTRF. On a change of arrangement THETA_REF = ITHCOM - the new P
+//           and I = 0, so the command continues.
 //   ALTSEL  D = LIMIT(IALTSA - IZCG, 1000 ft),  the h-dot command IHHCMD steps by at most IHDSTP a
 //           frame toward LIMIT(IKCAP D, IVSLIM): the climb or descent at a limited vertical speed,
 //           then the asymptotic capture D/K_cap; IALFLG is latched when |D| <= K_cap |IHDTCM| and
@@ -160,6 +165,37 @@ AltitudeTerm<P> altitude_term(fixed::CellBlock stl) {
   return {error, height - rate};
 }
 
+// The backside (gnc-notes C9): from the flap threshold IBKFLP on, with the autothrottle in IAS hold
+// (IATENG 3), the altitude hold's elevator holds the speed and TASS's throttle the altitude. IAS select
+// flies its speed change on the frontside (the autothrottle); the backside takes over when it holds.
+template <fixed::policy P>
+bool backside(fixed::CellBlock stl) {
+  using SpeedMode = stl::quantity_t<stl::IATENG>::with_policy<P>;
+  const bool holding = fixed::bind<P>(stl::IATENG, stl) == SpeedMode::template from_counts<3>();
+  return holding && fixed::bind<P>(stl::IDLFLP, stl) >= fixed::bind<P>(stl::IBKFLP, stl).read();
+}
+
+// The backside's P: IKBVD IASDOT/10000 - IKBV IVCERR/1000 + IKBH ALTHLD's P/1000: less pitch for a
+// speed below the reference (IVCERR, TASS's of the last frame), more for a speed rising, and the share
+// IKBH of the altitude term, which acts on the gusts faster than the throttle.
+template <fixed::policy P>
+Angle::with_policy<P> backside_term(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  using fixed::unit::deg;
+  const auto error = regard_as<deg, fixed::unit::kt>(
+      (fixed::bind<P>(stl::IVCERR, stl) * fixed::bind<P>(stl::IKBV, stl)) / 1000_c);
+  const auto rate = regard_as<deg, fixed::unit::g>(
+      (fixed::bind<P>(stl::IASDOT, stl) * fixed::bind<P>(stl::IKBVD, stl)) / 10000_c);
+  const auto altitude = (altitude_term<P>(stl).term * fixed::bind<P>(stl::IKBH, stl)) / 1000_c;
+  return (rate - error) + altitude;
+}
+
+// ALTHLD's P in the arrangement `back`.
+template <fixed::policy P>
+Angle::with_policy<P> althld_term(fixed::CellBlock stl, bool back) {
+  return back ? backside_term<P>(stl) : altitude_term<P>(stl).term;
+}
+
 }  // namespace vertical
 
 inline constexpr fixed::Routine kAlthld{"ALTHLD"};
@@ -176,8 +212,10 @@ void althld(fixed::CellBlock stl) {
   auto ITHCOM = fixed::bind<P>(cell::ITHCOM, stl);
   auto IALTHR = fixed::bind<P>(cell::IALTHR, stl);
   auto IALTIN = fixed::bind<P>(cell::IALTIN, stl);
+  auto IBKSID = fixed::bind<P>(cell::IBKSID, stl);
   if (!vertical::engaged<P, 6>(stl)) {
     // NOT ENGAGED: THE REFERENCE IS THE PRESENT ALTITUDE, OR THE ONE ALTITUDE SELECT CAPTURED
+    IBKSID = 0_c;
     auto IALTRF = fixed::bind<P>(cell::IALTRF, stl);
     IALTRF = fixed::bind<P>(cell::IALCAP, stl) == 0_c ? fixed::bind<P>(cell::IZCG, stl).read()
                                                        : fixed::bind<P>(cell::IALTSA, stl).read();
@@ -185,8 +223,30 @@ void althld(fixed::CellBlock stl) {
     IALTIN = 0_c;
     return;
   }
+  const bool back = vertical::backside<P>(stl);
+  if (back != (IBKSID != 0_c)) {
+    // THE ARRANGEMENT CHANGES: THE NEW ONE CONTINUES THE PRESENT COMMAND
+    if (back)
+      IBKSID = vertical::set<P>(IBKSID);
+    else
+      IBKSID = 0_c;
+    IALTHR = vertical::unprotected_command<P>(stl) - vertical::althld_term<P>(stl, back);
+    IALTIN = 0_c;
+  }
   using Integral = fixed::value_t<decltype(IALTIN)>;
   constexpr auto kIntegralLimit = Integral::template from_counts<57600>();  // 10 deg
+  if (back) {
+    // THE BACKSIDE: THE ELEVATOR ON THE SPEED, ITS INTEGRAL AND THE THROTTLE'S CROSSFEED IN ALTIN
+    // The throttle's rate at 288 per deg/s is its motion over the frame (0.05 s) at ALTIN's 5760 per deg.
+    const auto crossfeed = fixed::relabel<typename Integral::scale, fixed::unit::deg>(
+        (fixed::bind<P>(cell::ITHRTE, stl) * fixed::bind<P>(cell::IKBX, stl)) / 1000_c);
+    const auto increment = vertical::regard_as<fixed::unit::deg, fixed::unit::kt>(
+        fixed::round_upper(fixed::bind<P>(cell::IVCERR, stl) * fixed::bind<P>(cell::IKBVI, stl)));
+    IALTIN = limited((crossfeed + IALTIN) - increment, kIntegralLimit);
+    ITHCOM = limited((vertical::backside_term<P>(stl) + IALTHR) + fixed::shift_right<4>(IALTIN),
+                     fixed::bind<P>(cell::ITHCML, stl).read());
+    return;
+  }
   const auto altitude = vertical::altitude_term<P>(stl);
   const auto increment = vertical::regard_as<fixed::unit::deg, fixed::unit::ft>(
       fixed::round_upper(altitude.error * fixed::bind<P>(cell::IKGALT, stl)));

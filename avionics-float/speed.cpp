@@ -41,6 +41,16 @@ bool integrator_switch(double pending, double threshold, double rate, double err
   return (rate < 0 && error > 0) || (rate > 0 && error < 0);
 }
 
+// The backside (ALTHLD's IBKSID): the elevator holds the speed, the throttle rate the altitude, its
+// error limited to 250 ft as ALTHLD's; the speed integral is not needed.
+void backside_throttle(FloatBlock c) {
+  at(c, cell::IATSW) = 0;
+  at(c, cell::IATINT) = 0;
+  const double error = limited(at(c, cell::IALTRF) - at(c, cell::IZCG), 250.0);
+  const double command = error * at(c, cell::IKBTH) - at(c, cell::IHDTCM) * at(c, cell::IKBTD);
+  at(c, cell::IATRC) = limited(command, at(c, cell::IATRTL));
+}
+
 void speed_law(FloatBlock c, bool select) {
   const double reference = at(c, cell::IASREF) / kReferenceCounts;
   if (select) at(c, cell::IASPSP) = reference;
@@ -49,6 +59,10 @@ void speed_law(FloatBlock c, bool select) {
   element(c, cell::IDZC, 18) = limited(pending, at(c, cell::IASRTL)) * 10 * kReferenceCounts;
   const double error = reference - at(c, cell::ICAS);
   at(c, cell::IVCERR) = error;
+  if (at(c, cell::IBKSID) != 0) {
+    backside_throttle(c);
+    return;
+  }
   const double rate = at(c, cell::IASDOT);
   if (integrator_switch(pending, at(c, cell::IVCSW), rate, error)) {
     at(c, cell::IATSW) = kSet;

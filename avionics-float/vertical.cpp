@@ -47,6 +47,20 @@ bool any_engaged(FloatBlock c) {
 // A command stepping toward its target by at most `step`.
 double toward(double command, double target, double step) { return command + limited(target - command, step); }
 
+// The backside (gnc-notes C9): from the flap threshold IBKFLP on, with the autothrottle in IAS hold,
+// the altitude hold's elevator holds the speed and TASS's throttle the altitude. IAS select flies its
+// speed change on the frontside (the autothrottle), and the backside takes over when it holds.
+bool backside(FloatBlock c) { return at(c, cell::IBKFLP) <= at(c, cell::IDLFLP) && at(c, cell::IATENG) == 3; }
+
+// The backside's P: less pitch for a speed below the reference, more for a speed rising, and the share
+// IKBH of the altitude term.
+double backside_term(FloatBlock c) {
+  return at(c, cell::IASDOT) * at(c, cell::IKBVD) - at(c, cell::IVCERR) * at(c, cell::IKBV) +
+         altitude_term(c).term * at(c, cell::IKBH);
+}
+
+double althld_term(FloatBlock c, bool back) { return back ? backside_term(c) : altitude_term(c).term; }
+
 }  // namespace
 
 void althld(FloatBlock c) {
@@ -54,11 +68,23 @@ void althld(FloatBlock c) {
     at(c, cell::IALTRF) = at(c, cell::IALCAP) == 0 ? at(c, cell::IZCG) : at(c, cell::IALTSA);
     at(c, cell::IALTHR) = unprotected_command(c) - altitude_term(c).term;
     at(c, cell::IALTIN) = 0;
+    at(c, cell::IBKSID) = 0;
     return;
   }
+  const bool back = backside(c);
+  if (back != (at(c, cell::IBKSID) != 0)) {
+    // THE ARRANGEMENT CHANGES: THE NEW ONE CONTINUES THE PRESENT COMMAND
+    at(c, cell::IBKSID) = back ? kSet : 0;
+    at(c, cell::IALTHR) = unprotected_command(c) - althld_term(c, back);
+    at(c, cell::IALTIN) = 0;
+  }
   const AltitudeTerm altitude = altitude_term(c);
-  at(c, cell::IALTIN) = limited(altitude.error * at(c, cell::IKGALT) + at(c, cell::IALTIN), 10.0);
-  at(c, cell::ITHCOM) = limited(altitude.term + at(c, cell::IALTHR) + at(c, cell::IALTIN), at(c, cell::ITHCML));
+  const double increment = back ? at(c, cell::ITHRTE) * kFrameSeconds * at(c, cell::IKBX) -
+                                      at(c, cell::IVCERR) * at(c, cell::IKBVI)
+                                : altitude.error * at(c, cell::IKGALT);
+  at(c, cell::IALTIN) = limited(increment + at(c, cell::IALTIN), 10.0);
+  at(c, cell::ITHCOM) =
+      limited(althld_term(c, back) + at(c, cell::IALTHR) + at(c, cell::IALTIN), at(c, cell::ITHCML));
 }
 
 void altsel(FloatBlock c) {

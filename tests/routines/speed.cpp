@@ -148,6 +148,30 @@ TEST_CASE("TASS IAS select: the reference goes to IASDSP; IAS hold then holds th
   CHECK(physical(b, kReference) == Approx(75 * kKt).margin(6));
 }
 
+TEST_CASE("TASS backside (IBKSID): the throttle rate holds the altitude, the speed integral held at 0") {
+  Emulated emulated;
+  Block in = cruise(72, 3);
+  set(in, cell::IBKSID.number, kSet);
+  set(in, cell::IALTRF.number, 2160);
+  set(in, cell::IZCG.number, 2150);  // 10 ft low: 0.3 (deg/s)/ft x 10 ft = 3 deg/s
+  set(in, cell::IHDTCM.number, 0);
+  set(in, cell::IATINT.number, 1.0);
+  set(in, cell::ICAS.number, 70);    // 2 kt slow: the elevator's job, not the throttle's
+  Block b = speed_frame(emulated, in);
+  CHECK(physical(b, cell::IATRC.number) == Approx(3.0).margin(0.05));
+  CHECK(physical(b, cell::IATINT.number) == 0);
+  CHECK(physical(b, cell::IATSW.number) == 0);
+  CHECK(physical(b, cell::IVCERR.number) == Approx(2.0));  // for ALTHLD's speed term
+  // Climbing at 2 ft/s at the reference: 1 (deg/s)/(ft/s) less; far off, limited to 10 deg/s.
+  set(b, cell::IZCG.number, 2160);
+  set(b, cell::IHDTCM.number, 2.0);
+  b = speed_frame(emulated, b);
+  CHECK(physical(b, cell::IATRC.number) == Approx(-2.0).margin(0.05));
+  set(b, cell::IZCG.number, 2500);
+  b = speed_frame(emulated, b);
+  CHECK(physical(b, cell::IATRC.number) == -10.0);
+}
+
 TEST_CASE("TASS go-around: full rate, the reference and integral follow the airspeed") {
   Emulated emulated;
   Block in = cruise(72, 16);

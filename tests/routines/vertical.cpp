@@ -229,3 +229,58 @@ TEST_CASE("Speed protection: below IVPROT the vertical modes give up pitch, at I
   CHECK(physical(b, cell::IVPRTH.number) == 0);
   CHECK(physical(b, cell::ITHCOM.number) == Approx(held).margin(2.0 / 360));
 }
+
+namespace {
+
+// The backside (docs/autopilot-vertical.md, "The backside"): altitude hold engaged at flaps 40 with the
+// autothrottle in IAS hold.
+Block backside_flight() {
+  Block b = level_flight(6);
+  set(b, cell::IDLFLP.number, 40);
+  set(b, cell::IATENG.number, 3);
+  set(b, cell::IALTRF.number, 2160);
+  set(b, cell::IALTHR.number, -4.94);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("ALTHLD backside: the flap threshold and IAS hold select it; switching either way continues ITHCOM") {
+  Emulated emulated;
+  Block b = backside_flight();
+  set(b, cell::IZCG.number, 2150);      // 10 ft low: the frontside's P is 1.5 deg
+  set(b, cell::IVCERR.number, 2.0);     // 2 kt slow: the backside's speed term is -0.5 deg
+  set(b, cell::IASDOT.number, 0.0);
+  set(b, cell::ITHRTE.number, 0.0);
+  b = frame(emulated, "ALTHLD", b);
+  CHECK(physical(b, cell::IBKSID.number) == kSet);
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94).margin(2.0 / 360));  // no jump at the switch
+  // Now the speed error acts: slower, less pitch; the integral follows it down.
+  set(b, cell::IVCERR.number, 4.0);
+  b = frame(emulated, "ALTHLD", b);
+  CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94 - 2 * 0.25).margin(4.0 / 360));
+  CHECK(physical(b, cell::IALTIN.number) < 0);
+  // The throttle moving up pitches the command up by IKBX per deg moved (the crossfeed).
+  const double before = physical(b, cell::IALTIN.number);
+  set(b, cell::IVCERR.number, 0.0);
+  set(b, cell::ITHRTE.number, 10.0);
+  b = frame(emulated, "ALTHLD", b);
+  CHECK(physical(b, cell::IALTIN.number) - before == Approx(0.12 * 10 * 0.05).margin(2.0 / 5760));
+  // Flaps below the threshold, or IAS select: the frontside again, from the present command.
+  for (const auto& [flaps, mode] : {std::pair{25.0, 3.0}, std::pair{40.0, 4.0}}) {
+    INFO("flaps " << flaps << " IATENG " << mode);
+    Block f = b;
+    set(f, cell::IVPCMD.number, physical(f, cell::ITHCOM.number));
+    const double command = physical(f, cell::ITHCOM.number);
+    set(f, cell::IDLFLP.number, flaps);
+    set(f, cell::IATENG.number, mode);
+    set(f, cell::ITHRTE.number, 0.0);
+    f = frame(emulated, "ALTHLD", f);
+    CHECK(physical(f, cell::IBKSID.number) == 0);
+    CHECK(physical(f, cell::ITHCOM.number) == Approx(command).margin(2.0 / 360));
+  }
+  // Not engaged: the frontside.
+  set(b, cell::IPMODE.number, 0);
+  b = frame(emulated, "ALTHLD", b);
+  CHECK(physical(b, cell::IBKSID.number) == 0);
+}
