@@ -134,6 +134,7 @@ class Aircraft {
 
   const AircraftState& state() const { return state_; }
   const AircraftModel& model() const { return model_; }
+  const AirMotion& air() const { return air_; }  // the last LOOP2's, for the print-outs
   bool stop_height_reached() const;
 
   // At the current state with the last air motion; computed once per state (cached until the next

@@ -9,7 +9,9 @@
 #include <fmt/format.h>
 
 #include "common/common_block.hpp"
+#include "harness/budget.hpp"
 #include "harness/cells.hpp"
+#include "harness/equiv.hpp"
 #include "harness/run.hpp"
 #include "support/error.hpp"
 
@@ -70,6 +72,18 @@ std::set<int> cells_of(const RoutineSpec& r) {
   for (const auto* list : {&r.inputs, &r.outputs, &r.state})
     for (const CellRange& c : *list)
       for (int i = 0; i < c.count; ++i) out.insert(c.first + i);
+  return out;
+}
+
+// The NEWFI estimate against the listing on the routines' calls in the recorded runs (docs/budget.md).
+json stage_reports(const Program& program, const std::vector<std::string>& routines, const AuditOptions& options) {
+  EquivOptions recorded;
+  recorded.random_vectors = 0;
+  recorded.recorded = options.scenarios;
+  const json doc = equivalence(program, routines, recorded);
+  json out = json::array();
+  for (const json& r : doc.at("routines"))
+    if (!r.at("budget").is_null()) out.push_back({{"name", r.at("name")}, {"budget", r.at("budget")}});
   return out;
 }
 
@@ -177,7 +191,8 @@ nlohmann::json audit(const Program& program, const std::vector<std::string>& rou
           {"routines", names},
           {"scenarios", scenarios},
           {"cells", cells},
-          {"suggestions", suggestions}};
+          {"suggestions", suggestions},
+          {"budget", stage_reports(program, routines, options)}};
 }
 
 std::string audit_markdown(const nlohmann::json& doc) {
@@ -186,6 +201,9 @@ std::string audit_markdown(const nlohmann::json& doc) {
     md += fmt::format(" {} ({} frames);", s.at("name").get<std::string>(), s.at("frames").get<std::uint64_t>());
   md += fmt::format("\n\n{} suggested scale change{}.\n\n", doc.at("suggestions").get<std::size_t>(),
                     doc.at("suggestions").get<std::size_t>() == 1 ? "" : "s");
+  if (!doc.at("budget").empty())
+    md += "## NEWFI estimate against the 1819A listing, on the recorded calls (docs/budget.md)\n\n" +
+          stage_markdown(doc.at("budget")) + "\n## Cells\n\n";
   md += "| cell | unit | scale | observed min .. max | counts | headroom bits | overflows | suggested scale | why |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
   for (const json& c : doc.at("cells")) {

@@ -2,7 +2,8 @@
 // `sharp audit`: the overflow and scaling audit (docs/harness.md, "Audit"). Runs the recorded
 // scenarios all-fixed under NEWFI recording and gives, per cell, the range observed over every run,
 // its headroom in bits, its overflows, and a suggested scale where the headroom is negative (the
-// cell overflowed) or wasteful (the values use few of the word's bits).
+// cell overflowed) or wasteful (the values use few of the word's bits); and, for each routine with
+// a listing, the NEWFI estimate of its core and time against the listing's on the recorded calls.
 #include <string>
 #include <vector>
 

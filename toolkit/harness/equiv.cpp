@@ -10,6 +10,7 @@
 
 #include "common/common_block.hpp"
 #include "harness/avionics.hpp"
+#include "harness/budget.hpp"
 #include "harness/cells.hpp"
 #include "harness/run.hpp"
 #include "random/random.hpp"
@@ -79,7 +80,9 @@ class Checker {
     for (const auto& [cell, w] : v.cells) a.set_word(cell, w);
     const std::vector<std::uint32_t> before = memory(a);
     const std::uint64_t overflows = a.overflow_count();
+    const InstructionCounts counted = form == Form::fixed ? instruction_counts(a.newfi_context()) : InstructionCounts{};
     a.frame();
+    if (form == Form::fixed) core_.add_call(counted, instruction_counts(a.newfi_context()));
     Outcome o;
     o.overflows = a.overflow_count() - overflows;
     for (int c : written_) {
@@ -94,6 +97,10 @@ class Checker {
   }
 
   bool has(Form f) const { return trials_.count(f) != 0; }
+  // The NEWFI estimate and the listing's figures over the calls so far (both forms ran them).
+  StageFigures stage_figures() const {
+    return {core_, avionics(Form::fixed).frame_time(), avionics(Form::emulated).frame_time()};
+  }
   const Avionics& avionics(Form f) const { return trials_.at(f)->avionics(); }
   const std::vector<int>& written() const { return written_; }
 
@@ -136,6 +143,7 @@ class Checker {
   std::vector<int> written_;
   std::vector<int> block_cells_;
   std::map<Form, std::unique_ptr<Trial>> trials_;
+  CoreEstimate core_;
 };
 
 double default_value(const Program& p, int cell) {
@@ -304,6 +312,8 @@ json check_routine(const Program& p, const RoutineSpec& r, const EquivOptions& o
     const TimeStats& t = checker.avionics(Form::emulated).frame_time();
     cycles = {{"min_us", t.calls ? t.min_us : 0.0}, {"mean_us", t.mean_us()}, {"max_us", t.max_us}};
   }
+  json budget = nullptr;
+  if (checker.has(Form::emulated) && checker.has(Form::fixed)) budget = stage_report(r, checker.stage_figures(), *emulated);
   json forms = json::array();
   for (Form f : kForms)
     if (r.has(f)) forms.push_back(std::string(form_name(f)));
@@ -320,6 +330,7 @@ json check_routine(const Program& p, const RoutineSpec& r, const EquivOptions& o
            {{"fixed", overflows[Form::fixed]}, {"1819", overflows[Form::emulated]}, {"float", overflows[Form::floating]}}},
           {"undeclared_writes", undeclared_json},
           {"cycles_us", cycles},
+          {"budget", budget},
           {"worst", worst}};
 }
 
@@ -409,6 +420,8 @@ std::string equivalence_markdown(const nlohmann::json& doc) {
                                    : fmt::format("{:.0f}-{:.0f}", cy.at("min_us").get<double>(), cy.at("max_us").get<double>()),
                       r.at("pass").get<bool>() ? "pass" : "FAIL");
   }
+  if (std::any_of(doc.at("routines").begin(), doc.at("routines").end(), [](const json& r) { return !r.at("budget").is_null(); }))
+    md += "\n## NEWFI estimate against the 1819A listing (docs/budget.md)\n\n" + stage_markdown(doc.at("routines"));
   for (const json& r : doc.at("routines")) {
     for (const auto& e : r.at("fixed_vs_1819").at("exceptions"))
       md += fmt::format("\n{}: documented fixed-vs-1819A exception: {}\n", r.at("name").get<std::string>(), e.get<std::string>());

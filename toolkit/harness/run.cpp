@@ -85,6 +85,8 @@ class Flight {
     return !ended(terminate_cell);
   }
 
+  const aircraft::Aircraft& aircraft() const { return aircraft_; }
+
   void set(const std::vector<ResolvedValue>& values) {
     for (Station& s : stations_)
       for (const ResolvedValue& v : values) s.run->avionics->set(v.cell, v.value);
@@ -200,17 +202,23 @@ void fly(const Program& program, const Flown& f, RunResult& result, std::vector<
       r.cells.reserve(frames * result.cells.size());
       r.bits.reserve(frames * result.cells.size());
     }
+  FlightWatch* watch = f.options.watch;
+  const ConfigRun& watched = set[lockstep ? result.flying : 0];
   for (auto& flight : flights) {
     flight->set(f.block_data);
     flight->set(f.udat);
     for (int i = 0; i < scenario.ic_frames; ++i) flight->ic_frame();
+    if (watch) watch->frame(0, flight->aircraft(), watched);
     std::size_t next_event = 0;
     for (std::size_t k = 0; k < frames; ++k) {
       const double t = static_cast<double>(k) * kCycleSeconds;
       for (; next_event < f.events.size() && scenario.events[next_event].time_s <= t + 1e-9; ++next_event)
         flight->set(f.events[next_event]);
-      if (!flight->operate_frame(result, f.options.record, f.terminate)) break;
+      const bool flying = flight->operate_frame(result, f.options.record, f.terminate);
+      if (watch) watch->frame(static_cast<double>(k + 1) * kCycleSeconds, flight->aircraft(), watched);
+      if (!flying) break;
     }
+    watch = nullptr;  // the first flight only
   }
 }
 
@@ -228,7 +236,7 @@ RunResult run(const Program& program, const Scenario& scenario, const RunOptions
     return c.default_form == Form::emulated ||
            std::any_of(c.forms.begin(), c.forms.end(), [](const auto& f) { return f.second == Form::emulated; });
   });
-  if (any_emulated) result.emulated = assemble(program);
+  if (any_emulated) result.emulated = assemble(program, options.machine);
 
   std::vector<ResolvedValue> block_data;
   for (const auto& [cell, value] : program.block_data) block_data.push_back({cell, value});
@@ -238,14 +246,29 @@ RunResult run(const Program& program, const Scenario& scenario, const RunOptions
   const int terminate = program.terminate_cell.empty() ? 0 : find_cell(block, program.terminate_cell).value_or(0);
 
   const aircraft::AircraftConfig aircraft_config;
-  const aircraft::TrimResult trim = aircraft::trim(aircraft::AircraftModel(aircraft_config), scenario.trim);
+  const aircraft::AircraftModel model(aircraft_config);
+  aircraft::TrimResult trim;
+  try {
+    trim = aircraft::trim(model, scenario.trim);
+  } catch (const SourceError&) {
+    throw;
+  } catch (const Error& e) {  // at the deck's TRIM card, or the scenario's [trim]
+    if (scenario.trim_pos.line > 0) throw SourceError(scenario.trim_pos, e.what());
+    throw;
+  }
+  if (options.watch) options.watch->trimmed(model, trim);
   if (!scenario.flying.empty())
     for (std::size_t i = 0; i < scenario.configs.size(); ++i)
       if (scenario.configs[i].name == scenario.flying) result.flying = i;
 
   const Flown flown{scenario, options, block_data, udat, events, terminate, aircraft_config, trim};
   fly(program, flown, result, result.configs, scenario.mode == CompareMode::lockstep);
-  if (scenario.mode == CompareMode::both) fly(program, flown, result, result.lockstep, true);
+  if (scenario.mode == CompareMode::both) {
+    RunOptions unwatched = options;  // the watch has seen the independent flight
+    unwatched.watch = nullptr;
+    const Flown again{scenario, unwatched, block_data, udat, events, terminate, aircraft_config, trim};
+    fly(program, again, result, result.lockstep, true);
+  }
   return result;
 }
 

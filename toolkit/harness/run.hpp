@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "aircraft/core/aircraft.hpp"
+#include "aircraft/core/trim.hpp"
 #include "harness/avionics.hpp"
 #include "harness/scenario.hpp"
 
@@ -55,9 +57,21 @@ struct RunResult {
   double frame_s = 0.05;
 };
 
+// Sees the first flight as it goes (`sharp run`'s print-outs, docs/decks.md): the trim it starts
+// from, then the aircraft and the flying configuration after the I.C. frames (time 0) and after
+// each operate frame (the operate time reached).
+class FlightWatch {
+ public:
+  virtual ~FlightWatch() = default;
+  virtual void trimmed(const aircraft::AircraftModel& model, const aircraft::TrimResult& trim) = 0;
+  virtual void frame(double time_s, const aircraft::Aircraft& aircraft, const ConfigRun& flying) = 0;
+};
+
 struct RunOptions {
   bool record = true;  // keep the histories (benchmarks turn it off)
+  FlightWatch* watch = nullptr;
   Avionics::Observer observer;  // given to every configuration whose master is the fixed block
+  isa::MachineConfig machine;   // the 1819A the emulated forms run on (`sharp budget` varies it)
 };
 
 // sharp::Error for an impossible trim, an unknown cell or routine, or a fault in an emulated routine.

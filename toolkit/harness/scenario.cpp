@@ -1,6 +1,7 @@
 #include "harness/scenario.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -98,7 +99,21 @@ class Reader {
 };
 
 void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& trim) {
-  r.keys(t, {"veq_kt", "height_ft", "gamma_deg", "flaps_deg", "psi_deg", "x_ft", "y_ft", "gear_down"}, "[trim]");
+  r.keys(t,
+         {"veq_kt", "height_ft", "gamma_deg", "flaps_deg", "psi_deg", "x_ft", "y_ft", "gear_down", "max_iterations",
+          "deltrim_min_rad", "deltrim_max_rad", "pclp_min_deg", "pclp_max_deg", "theta_min_deg", "theta_max_deg"},
+         "[trim]");
+  std::int64_t iterations = trim.max_iterations;
+  r.integer(t, "max_iterations", 1, iterations);
+  if (iterations > 100000) r.fail(*t.get("max_iterations"), "max_iterations is at most 100000");
+  trim.max_iterations = static_cast<int>(iterations);
+  aircraft::TrimLimits& l = trim.limits;
+  r.number(t, "deltrim_min_rad", l.deltrim_min_rad);
+  r.number(t, "deltrim_max_rad", l.deltrim_max_rad);
+  r.number(t, "pclp_min_deg", l.pclp_min_deg);
+  r.number(t, "pclp_max_deg", l.pclp_max_deg);
+  r.number(t, "theta_min_deg", l.theta_min_deg);
+  r.number(t, "theta_max_deg", l.theta_max_deg);
   r.number(t, "veq_kt", trim.veq_kt);
   r.number(t, "height_ft", trim.height_ft);
   r.number(t, "gamma_deg", trim.gamma_deg);
@@ -220,17 +235,69 @@ void read_tolerances(const Reader& r, const toml::table& t, Tolerances& tol) {
   map("trajectory", tol.trajectory);
 }
 
+template <class Enum, std::size_t N>
+Enum choice(const Reader& r, const toml::node& n, const std::array<Enum, N>& values, std::string_view (*name)(Enum),
+            std::string_view key) {
+  std::string list;
+  for (Enum v : values) {
+    if (n.value<std::string_view>() == name(v)) return v;
+    list += (list.empty() ? "" : ", ") + std::string(name(v));
+  }
+  r.fail(n, fmt::format("'{}' is one of {}", key, list));
+}
+
+constexpr std::array kPrintKinds{PrintKind::trim,     PrintKind::basic_commons, PrintKind::initial_condition,
+                                 PrintKind::avionics, PrintKind::message,       PrintKind::dynamic_check};
+constexpr std::array kPhases{Phase::ic, Phase::trim, Phase::operate};
+
+void read_outputs(const Reader& r, const toml::table& t, Outputs& o) {
+  r.keys(t, {"dynamic_print_s", "time_history_s", "time_history_end_s"}, "[output]");
+  const auto time = [&](std::string_view key, std::optional<double>& out) {
+    if (const toml::node* n = t.get(key)) {
+      out = r.number(*n, key);
+      if (*out < 0) r.fail(*n, fmt::format("'{}' is a time, 0 or more", key));
+    }
+  };
+  time("dynamic_print_s", o.dynamic_print_s);
+  time("time_history_s", o.time_history_s);
+  time("time_history_end_s", o.time_history_end_s);
+}
+
+std::vector<Print> read_prints(const Reader& r, const toml::node& node) {
+  const toml::array* list = node.as_array();
+  if (!list) r.fail(node, "'print' is an array of tables: [[print]]");
+  std::vector<Print> prints;
+  for (const toml::node& item : *list) {
+    const toml::table* t = item.as_table();
+    if (!t) r.fail(item, "each [[print]] is a table");
+    r.keys(*t, {"what", "phase", "time_s", "text"}, "[[print]]");
+    Print p;
+    p.pos = r.pos(item);
+    const toml::node* what = t->get("what");
+    if (!what) r.fail(item, "a print needs what = \"initial_condition\" (or trim, basic_commons, avionics, message, dynamic_check)");
+    p.kind = choice(r, *what, kPrintKinds, print_kind_name, "what");
+    if (const toml::node* phase = t->get("phase")) p.phase = choice(r, *phase, kPhases, phase_name, "phase");
+    r.number(*t, "time_s", p.time_s);
+    if (p.time_s < 0) r.fail(*t->get("time_s"), "time_s is 0 or more");
+    if (t->get("time_s") && p.phase != Phase::operate) r.fail(*t->get("time_s"), "time_s belongs to phase = \"operate\"");
+    p.text = r.string(*t, "text").value_or("");
+    prints.push_back(std::move(p));
+  }
+  return prints;
+}
+
 Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::path& file) {
   r.keys(doc,
          {"name", "description", "duration_s", "ic_frames", "seed", "mode", "flying", "tracing", "trim",
-          "environment", "interface", "stl", "event", "configs", "tolerance"},
+          "environment", "interface", "stl", "event", "configs", "tolerance", "output", "print",
+          "montecarlo"},  // [montecarlo]: read by toolkit/montecarlo from the same file (docs/montecarlo.md)
          "the scenario");
   Scenario s;
   s.file = file;
   s.name = r.string(doc, "name").value_or(file.stem().string());
   s.description = r.string(doc, "description").value_or("");
   r.number(doc, "duration_s", s.duration_s);
-  if (!(s.duration_s > 0)) r.fail(*doc.get("duration_s"), "duration_s must be positive");
+  if (!(s.duration_s >= 0)) r.fail(*doc.get("duration_s"), "duration_s must be positive, or 0 for a run that only trims");
   std::int64_t ic = s.ic_frames, seed = static_cast<std::int64_t>(s.seed);
   r.integer(doc, "ic_frames", 0, ic);
   r.integer(doc, "seed", 0, seed);
@@ -251,6 +318,7 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   const toml::table* trim = r.table(doc, "trim");
   if (!trim) throw SourceError({file.string(), 1, 1}, "a scenario needs a [trim] table (the initial condition)");
   read_trim(r, *trim, s.trim);
+  s.trim_pos = r.pos(*trim);
   if (const toml::table* e = r.table(doc, "environment")) read_environment(r, *e, s.environment);
   if (const toml::table* i = r.table(doc, "interface")) read_interface(r, *i, s.interface);
   if (const toml::table* c = r.table(doc, "stl")) s.cells = r.cells(*c);
@@ -259,6 +327,8 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   if (s.configs.empty())
     for (Form f : kForms) s.configs.push_back(Configuration::uniform(f));
   if (const toml::table* t = r.table(doc, "tolerance")) read_tolerances(r, *t, s.tolerances);
+  if (const toml::table* o = r.table(doc, "output")) read_outputs(r, *o, s.outputs);
+  if (const toml::node* p = doc.get("print")) s.outputs.prints = read_prints(r, *p);
   if (!s.flying.empty() &&
       std::none_of(s.configs.begin(), s.configs.end(), [&](const Configuration& c) { return c.name == s.flying; }))
     r.fail(*doc.get("flying"), fmt::format("flying names no configuration of [configs]: {}", s.flying));
@@ -274,6 +344,128 @@ std::string_view mode_name(CompareMode mode) {
     case CompareMode::both: return "both";
   }
   return "?";
+}
+
+std::string_view print_kind_name(PrintKind kind) {
+  switch (kind) {
+    case PrintKind::trim: return "trim";
+    case PrintKind::basic_commons: return "basic_commons";
+    case PrintKind::initial_condition: return "initial_condition";
+    case PrintKind::avionics: return "avionics";
+    case PrintKind::message: return "message";
+    case PrintKind::dynamic_check: return "dynamic_check";
+  }
+  return "?";
+}
+
+std::string_view phase_name(Phase phase) {
+  switch (phase) {
+    case Phase::ic: return "ic";
+    case Phase::trim: return "trim";
+    case Phase::operate: return "operate";
+  }
+  return "?";
+}
+
+namespace {
+
+// TOML text for the writer: quoted strings and keys, numbers that read back to the same double.
+std::string toml_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+std::string number_text(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eE") == std::string::npos && s.find("inf") == std::string::npos) s += ".0";
+  return s;
+}
+std::string cell_table(const std::vector<CellValue>& cells) {
+  std::map<std::string, double> last;  // a cell set twice keeps its last value, as the run does
+  for (const CellValue& c : cells) last[c.cell] = c.value;
+  std::string out;
+  for (const auto& [cell, value] : last) out += fmt::format("{}{} = {}", out.empty() ? "" : ", ", toml_string(cell), number_text(value));
+  return "{ " + out + " }";
+}
+
+void write_trim(std::string& out, const aircraft::TrimRequest& t) {
+  out += fmt::format("\n[trim]\nveq_kt = {}\nheight_ft = {}\ngamma_deg = {}\nflaps_deg = {}\npsi_deg = {}\n",
+                     number_text(t.veq_kt), number_text(t.height_ft), number_text(t.gamma_deg), number_text(t.flaps_deg),
+                     number_text(t.psi_deg));
+  out += fmt::format("x_ft = {}\ny_ft = {}\nmax_iterations = {}\n", number_text(t.x_ft), number_text(t.y_ft), t.max_iterations);
+  if (t.gear_down) out += fmt::format("gear_down = {}\n", *t.gear_down);
+  const aircraft::TrimLimits& l = t.limits;
+  out += fmt::format("deltrim_min_rad = {}\ndeltrim_max_rad = {}\npclp_min_deg = {}\npclp_max_deg = {}\n",
+                     number_text(l.deltrim_min_rad), number_text(l.deltrim_max_rad), number_text(l.pclp_min_deg),
+                     number_text(l.pclp_max_deg));
+  out += fmt::format("theta_min_deg = {}\ntheta_max_deg = {}\n", number_text(l.theta_min_deg), number_text(l.theta_max_deg));
+}
+
+void write_outputs(std::string& out, const Outputs& o) {
+  if (o.dynamic_print_s || o.time_history_s || o.time_history_end_s) {
+    out += "\n[output]\n";
+    if (o.dynamic_print_s) out += fmt::format("dynamic_print_s = {}\n", number_text(*o.dynamic_print_s));
+    if (o.time_history_s) out += fmt::format("time_history_s = {}\n", number_text(*o.time_history_s));
+    if (o.time_history_end_s) out += fmt::format("time_history_end_s = {}\n", number_text(*o.time_history_end_s));
+  }
+  for (const Print& p : o.prints) {
+    out += fmt::format("\n[[print]]\nwhat = {}\nphase = {}\n", toml_string(print_kind_name(p.kind)), toml_string(phase_name(p.phase)));
+    if (p.phase == Phase::operate) out += fmt::format("time_s = {}\n", number_text(p.time_s));
+    if (!p.text.empty()) out += fmt::format("text = {}\n", toml_string(p.text));
+  }
+}
+
+}  // namespace
+
+std::string write_scenario(const Scenario& s) {
+  std::string out = fmt::format("name = {}\n", toml_string(s.name));
+  if (!s.description.empty()) out += fmt::format("description = {}\n", toml_string(s.description));
+  out += fmt::format("duration_s = {}\nic_frames = {}\nseed = {}\nmode = {}\ntracing = {}\n", number_text(s.duration_s),
+                     s.ic_frames, s.seed, toml_string(mode_name(s.mode)), toml_string(s.tracing == Tracing::off ? "off" : "record"));
+  if (!s.flying.empty()) out += fmt::format("flying = {}\n", toml_string(s.flying));
+  write_trim(out, s.trim);
+  out += "\n[environment]\n";
+  static constexpr std::array<std::string_view, 3> kSeverity{"light", "moderate", "severe"};
+  out += fmt::format("turbulence = {}\nwind_kt = {}\n",
+                     toml_string(s.environment.turbulence ? kSeverity.at(static_cast<std::size_t>(*s.environment.turbulence)) : "none"),
+                     number_text(s.environment.wind_kt));
+  out += fmt::format("\n[interface]\ndelay_in_frames = {}\ndelay_out_frames = {}\nflaps = {}\n", s.interface.delay_in_frames,
+                     s.interface.delay_out_frames, toml_string(s.interface.flaps == FlapCommand::held ? "held" : "avionics"));
+  if (!s.cells.empty()) {
+    out += "\n[stl]\n";
+    std::map<std::string, double> last;
+    for (const CellValue& c : s.cells) last[c.cell] = c.value;
+    for (const auto& [cell, value] : last) out += fmt::format("{} = {}\n", toml_string(cell), number_text(value));
+  }
+  for (const Event& e : s.events) {
+    out += "\n[[event]]\n";
+    if (e.cycle) out += fmt::format("cycle = {}\n", *e.cycle);
+    else out += fmt::format("time_s = {}\n", number_text(e.time_s));
+    out += fmt::format("set = {}\n", cell_table(e.set));
+  }
+  out += "\n[configs]\n";
+  for (const Configuration& c : s.configs) {
+    std::string forms = fmt::format("default = {}", toml_string(form_name(c.default_form)));
+    for (const auto& [routine, form] : c.forms) forms += fmt::format(", {} = {}", toml_string(routine), toml_string(form_name(form)));
+    out += fmt::format("{} = {{ {} }}\n", toml_string(c.name), forms);
+  }
+  out += fmt::format("\n[tolerance]\nlsb = {}\n", number_text(s.tolerances.lsb));
+  const auto map = [](const std::map<std::string, double, std::less<>>& m) {
+    std::string t;
+    for (const auto& [k, v] : m) t += fmt::format("{}{} = {}", t.empty() ? "" : ", ", toml_string(k), number_text(v));
+    return "{ " + t + " }";
+  };
+  if (!s.tolerances.cells.empty()) out += fmt::format("cells = {}\n", map(s.tolerances.cells));
+  if (!s.tolerances.trajectory.empty()) out += fmt::format("trajectory = {}\n", map(s.tolerances.trajectory));
+  write_outputs(out, s.outputs);
+  return out;
 }
 
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& name) {

@@ -49,6 +49,26 @@ struct EnvironmentChoice {
   double wind_kt = 0;  // the STOLAND altitude-variable wind, its speed at 20 ft
 };
 
+// What `sharp run` prints and writes (docs/decks.md): the deck's PRNT n, MESG, DYNC and the trim
+// report at their place in the run, the dynamic print (IDYNPR = 1) and the CSV time history
+// (IDYNTP = 1, ended by ITCLOS = 1) from their times.
+enum class PrintKind : std::uint8_t { trim, basic_commons, initial_condition, avionics, message, dynamic_check };
+// ic: after the I.C. cycles, before the trim; trim: after it; operate: at time_s of the operate run.
+enum class Phase : std::uint8_t { ic, trim, operate };
+struct Print {
+  PrintKind kind = PrintKind::initial_condition;
+  Phase phase = Phase::trim;
+  double time_s = 0;
+  std::string text;  // message
+  SourcePos pos;
+};
+struct Outputs {
+  std::vector<Print> prints;  // in the order they happen
+  std::optional<double> dynamic_print_s;
+  std::optional<double> time_history_s;
+  std::optional<double> time_history_end_s;
+};
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -66,6 +86,8 @@ struct Scenario {
   std::vector<Event> events;     // in time order
   std::vector<Configuration> configs;
   Tolerances tolerances;
+  Outputs outputs;
+  SourcePos trim_pos;  // where the trim is asked for: a failure to trim points here
 };
 
 // sharp::SourceError at the offending key or value for syntax, unknown keys, wrong types and
@@ -74,5 +96,10 @@ Scenario load_scenario(const std::filesystem::path& file);
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& name);
 
 std::string_view mode_name(CompareMode mode);
+std::string_view print_kind_name(PrintKind kind);
+std::string_view phase_name(Phase phase);
+
+// The scenario as TOML that parse_scenario reads back to the same scenario (sharp convert).
+std::string write_scenario(const Scenario& scenario);
 
 }  // namespace sharp::harness
