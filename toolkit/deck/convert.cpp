@@ -1,0 +1,250 @@
+#include "deck/convert.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "aircraft/core/aircraft.hpp"
+#include "aircraft/units.hpp"
+#include "common/common_block.hpp"
+#include "deck/cells.hpp"
+#include "harness/cells.hpp"
+
+namespace sharp::deck {
+
+namespace {
+
+using harness::Phase;
+using harness::PrintKind;
+
+class Converter {
+ public:
+  Converter(const Deck& deck, const harness::Program& program) : deck_(deck), program_(program) {
+    harness::Scenario& s = out_.scenario;
+    s.file = deck.file;
+    s.name = deck.file.stem().string();
+    s.description = fmt::format("the job deck {}", deck.file.filename().string());
+    s.duration_s = 0;
+    s.ic_frames = 0;
+    s.configs = {harness::Configuration::uniform(harness::Form::fixed)};  // the 360's NEWFI program
+    s.trim.max_iterations = kDefaultTrimCycles;
+  }
+
+  Conversion run() {
+    for (const Item& item : deck_.items) {
+      if (ended_) break;
+      std::visit([this](const auto& i) { take(i); }, item);
+    }
+    finish_wind();
+    std::stable_sort(out_.scenario.events.begin(), out_.scenario.events.end(),
+                     [](const harness::Event& a, const harness::Event& b) { return a.time_s < b.time_s; });
+    if (!errors_.empty()) throw SourceError(first_error_, errors_);
+    return std::move(out_);
+  }
+
+ private:
+  static constexpr int kDefaultTrimCycles = 500;  // section 4.4: TRIM's default
+
+  void error(const SourcePos& pos, const std::string& message) {
+    if (errors_.empty()) {
+      first_error_ = pos;
+      errors_ = message;
+    } else {
+      errors_ += fmt::format("\n{}: {}", pos.str(), message);
+    }
+  }
+  void note(const SourcePos& pos, const std::string& message) {
+    out_.notes.push_back(fmt::format("{}: {}", pos.str(), message));
+  }
+
+  Phase phase() const { return operating_ ? Phase::operate : trimmed_ ? Phase::trim : Phase::ic; }
+  void print(PrintKind kind, const SourcePos& pos, std::string text = {}) {
+    out_.scenario.outputs.prints.push_back({kind, phase(), time_s_, std::move(text), pos});
+  }
+
+  void take(const JobCard& j) {
+    note(j.pos, fmt::format("job-control card {} skipped{}", j.name, j.name == "MMSG" ? " (operator message: " + j.text + ")" : ""));
+  }
+
+  void take(const Qualify& q) {
+    if (!program_.find(q.routine)) {
+      std::string known;
+      for (const harness::RoutineSpec& r : program_.routines) known += (known.empty() ? "" : ", ") + std::string(r.name);
+      error(q.routine_pos, fmt::format("QUALIFY names {}, which is not a routine of the program (known: {})", q.routine, known));
+      return;
+    }
+    harness::Event e;
+    e.cycle = q.count;
+    e.time_s = (q.count - 1) * aircraft::kCycleSeconds;
+    for (const Assignment& a : q.set) {
+      if (!harness::find_cell(*program_.block, a.cell)) {
+        error(a.pos, fmt::format("the STL common block has no cell {}", a.cell));
+        continue;
+      }
+      e.set.push_back({a.cell, a.value, a.pos});
+    }
+    note(q.pos, fmt::format("QUALIFY {}$$ AT {}: applied before the avionics run of operate cycle {}", q.routine,
+                            q.label, q.count));
+    out_.scenario.events.push_back(std::move(e));
+  }
+
+  void take(const Command& c) {
+    harness::Scenario& s = out_.scenario;
+    switch (c.kind) {
+      case CommandKind::icrn:
+        if (operating_) return error(c.pos, "ICRN after OPRN: the I.C. cycles come before operate (card out of place)");
+        s.ic_frames += static_cast<int>(c.argument);
+        return;
+      case CommandKind::trim:
+        if (operating_) return error(c.pos, "TRIM after OPRN: the trim comes before operate (card out of place)");
+        s.trim.max_iterations = c.has_argument ? static_cast<int>(c.argument) : s.trim.max_iterations;
+        s.trim_pos = c.pos;
+        trimmed_ = true;
+        return print(PrintKind::trim, c.pos);
+      case CommandKind::oprn:
+        if (c.argument <= time_s_ + 1e-9)
+          return error(c.pos, fmt::format("OPRN {:g}: the run is already at {:g} s (OPRN operates until the time given)",
+                                          c.argument, time_s_));
+        operating_ = true;
+        time_s_ = c.argument;
+        s.duration_s = c.argument;
+        return;
+      case CommandKind::prnt: {
+        static constexpr PrintKind kPrints[] = {PrintKind::basic_commons, PrintKind::initial_condition, PrintKind::avionics};
+        return print(kPrints[static_cast<int>(c.argument) - 2], c.pos);
+      }
+      case CommandKind::dync: return print(PrintKind::dynamic_check, c.pos);
+      case CommandKind::mesg: return print(PrintKind::message, c.pos, c.text);
+      case CommandKind::end: ended_ = true; return;
+    }
+  }
+
+  void take(const DataBlock& b) {
+    for (const DataCard& c : b.cards) card(c);
+  }
+
+  void card(const DataCard& c) {
+    if (c.common == Common::IST) return stl_card(c);
+    const CellInfo* info = find_cell(c.common, c.index);
+    const std::string cell = fmt::format("{}({})", common_name(c.common), c.index);
+    if (!info) return error(c.pos, fmt::format("{} is not a cell the report names (Appendix A, B-1 to B-3)", cell));
+    if ((c.common == Common::IA || c.common == Common::IB) && c.value != std::floor(c.value))
+      return error(c.pos, fmt::format("{} {} is an integer cell: {:g} is not an integer", cell, info->name, c.value));
+    if (operating_ && !runtime(info->use))
+      return error(c.pos, fmt::format("{} {} is part of the initial condition: it cannot change after OPRN (card out of place)",
+                                      cell, info->name));
+    apply(c, cell, *info);
+  }
+
+  static bool runtime(Use u) {
+    return u == Use::dynamic_print || u == Use::time_history || u == Use::close_tape || u == Use::accepted;
+  }
+
+  void apply(const DataCard& c, const std::string& cell, const CellInfo& info) {
+    aircraft::TrimRequest& t = out_.scenario.trim;
+    harness::Outputs& o = out_.scenario.outputs;
+    const double v = c.value;
+    switch (info.use) {
+      case Use::trim_veq: t.veq_kt = v; return;
+      case Use::trim_psi: t.psi_deg = v; return;
+      case Use::trim_gamma: t.gamma_deg = v; return;
+      case Use::trim_x: t.x_ft = v; return;
+      case Use::trim_y: t.y_ft = v; return;
+      case Use::trim_height: t.height_ft = v; return;
+      case Use::trim_flaps: t.flaps_deg = v; return;
+      case Use::trim_gear: t.gear_down = v != 0; return;
+      case Use::trim_deltrim_min: t.limits.deltrim_min_rad = v; return;
+      case Use::trim_deltrim_max: t.limits.deltrim_max_rad = v; return;
+      case Use::trim_pclp_min: t.limits.pclp_min_deg = v; return;
+      case Use::trim_pclp_max: t.limits.pclp_max_deg = v; return;
+      case Use::trim_theta_min: t.limits.theta_min_deg = v; return;
+      case Use::trim_theta_max: t.limits.theta_max_deg = v; return;
+      case Use::wind_speed: vos_fps_ = v; vos_pos_ = c.pos; return;
+      case Use::wind_select: return wind_select(c, cell);
+      case Use::turbulence:
+        if (v == 0) out_.scenario.environment.turbulence.reset();
+        else out_.scenario.environment.turbulence = aircraft::environment::TurbulenceSeverity::light;
+        return;
+      case Use::dynamic_print: return switch_at(v, o.dynamic_print_s);
+      case Use::time_history: return switch_at(v, o.time_history_s);
+      case Use::close_tape:
+        if (v != 0) o.time_history_end_s = time_s_;
+        return;
+      case Use::blade_stop:
+        if (v != 1) error(c.pos, fmt::format("{} IDLEBT = {:g}: this aircraft flies with the blade-angle stop in (1)", cell, v));
+        return;
+      case Use::solved:
+        return note(c.pos, fmt::format("{} {} = {:g} is the trim's starting guess: the trim solves it", cell, info.name, v));
+      case Use::accepted: return note(c.pos, fmt::format("{} {} = {:g} is echoed: {}", cell, info.name, v, info.meaning));
+      case Use::computed:
+        return error(c.pos, fmt::format("{} {} ({}) is computed by the model every cycle: a deck cannot set it", cell,
+                                        info.name, info.meaning));
+      case Use::fixed_data:
+        return error(c.pos, fmt::format("{} {} ({}): the C-8A data are compiled in (aircraft/core/c8a_data.cpp)", cell,
+                                        info.name, info.meaning));
+      case Use::pending:
+        return error(c.pos, fmt::format("{} {} ({}) is not available yet: {}", cell, info.name, info.meaning, info.evidence));
+    }
+  }
+
+  void switch_at(double v, std::optional<double>& from) const {
+    if (v != 0) from = time_s_;
+    else from.reset();
+  }
+
+  void wind_select(const DataCard& c, const std::string& cell) {
+    const int mode = static_cast<int>(c.value);
+    if (mode != 1 && mode != 2) {
+      return error(c.pos, fmt::format("{} IWIND = {}: only 1 (zero wind) and 2 (the STOLAND altitude-variable wind) exist "
+                                      "here", cell, mode));
+    }
+    iwind_ = mode;
+  }
+
+  void finish_wind() {
+    harness::EnvironmentChoice& e = out_.scenario.environment;
+    if (iwind_ == 2) {
+      if (!(vos_fps_ > 0)) return error(vos_pos_, "IWIND = 2 needs the wind speed VOS, BT(49) (ft/s), above 0");
+      e.wind_kt = vos_fps_ / aircraft::kFpsPerKt;
+    } else if (vos_fps_ != 0) {
+      note(vos_pos_, "BT(49) VOS is set but IWIND is not 2: no wind");
+    }
+  }
+
+  void stl_card(const DataCard& c) {
+    const common::CommonBlock& block = *program_.block;
+    if (!block.covering(c.index))
+      return error(c.pos, fmt::format("IST({}) is not a cell of the STL common block: no routine of this program "
+                                      "names it (the 4D guidance cells come with issue 8)",
+                                      c.index));
+    const std::string name = harness::cell_name(block, c.index);
+    if (!operating_) {  // a cell set twice keeps its last value, as a scenario file's [stl] table can only say
+      std::vector<harness::CellValue>& cells = out_.scenario.cells;
+      std::erase_if(cells, [&](const harness::CellValue& v) { return v.cell == name; });
+      cells.push_back({name, c.value, c.pos});
+      return;
+    }
+    harness::Event e;
+    e.time_s = time_s_;
+    e.set.push_back({name, c.value, c.pos});
+    out_.scenario.events.push_back(std::move(e));
+  }
+
+  const Deck& deck_;
+  const harness::Program& program_;
+  Conversion out_;
+  std::string errors_;
+  SourcePos first_error_;
+  double time_s_ = 0;
+  bool operating_ = false, trimmed_ = false, ended_ = false;
+  int iwind_ = 1;
+  double vos_fps_ = 0;
+  SourcePos vos_pos_;
+};
+
+}  // namespace
+
+Conversion to_scenario(const Deck& deck, const harness::Program& program) { return Converter(deck, program).run(); }
+
+}  // namespace sharp::deck
