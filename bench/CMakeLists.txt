@@ -13,3 +13,4 @@ sharp_bench(environment_cycle environment_cycle.cpp LIBS sharp_bench_workloads)
 sharp_bench(fixed_kernel fixed_kernel.cpp LIBS sharp_fixed)
 sharp_bench(emu_throughput emu_throughput.cpp LIBS sharp_bench_workloads)
 sharp_bench(closed_loop closed_loop.cpp LIBS sharp_bench_workloads sharp_program)
+sharp_bench(montecarlo_campaign montecarlo.cpp LIBS sharp_montecarlo sharp_program)  # docs/montecarlo.md

@@ -1,0 +1,317 @@
+#include "montecarlo/campaign.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "harness/run.hpp"
+#include "montecarlo/database.hpp"
+#include "support/error.hpp"
+
+namespace sharp::montecarlo {
+
+namespace {
+
+constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+std::size_t trajectory_column(std::string_view name) {
+  for (std::size_t i = 0; i < harness::kTrajectory.size(); ++i)
+    if (harness::kTrajectory[i].name == name) return i;
+  throw Error(fmt::format("no trajectory variable {}", name));  // kVariables names only recorded ones
+}
+
+constexpr std::size_t kWidth = harness::kTrajectory.size();
+
+// One variable of one configuration's flight, frame by frame.
+class History {
+ public:
+  History(const harness::ConfigRun& run, const Variable& v)
+      : run_(run), column_(v.column.empty() ? kWidth : trajectory_column(v.column)), rate_(v.rate) {}
+  // The value, or rate, at frame k (k < frames).
+  double at(std::size_t k) const {
+    if (!rate_) return value(k);
+    if (k > 0) return (value(k) - value(k - 1)) / aircraft::kCycleSeconds;
+    return run_.frames > 1 ? (value(1) - value(0)) / aircraft::kCycleSeconds : kMissing;
+  }
+
+ private:
+  double value(std::size_t k) const {
+    if (column_ == kWidth) return static_cast<double>(k) * aircraft::kCycleSeconds;
+    return run_.trajectory[k * kWidth + column_];
+  }
+  const harness::ConfigRun& run_;
+  std::size_t column_;
+  bool rate_;
+};
+
+// At operate time t; NaN if the flight ended before it.
+double at_time(const harness::ConfigRun& run, const History& h, double t) {
+  const auto k = static_cast<std::size_t>(std::llround(t / aircraft::kCycleSeconds));
+  return k < run.frames ? h.at(k) : kMissing;
+}
+
+// Where the aircraft first reaches x, interpolated linearly between the two frames around it; NaN if
+// it never does.
+double at_x(const harness::ConfigRun& run, const History& h, double x) {
+  const std::size_t column = trajectory_column("x");
+  const auto x_at = [&](std::size_t k) { return run.trajectory[k * kWidth + column]; };
+  for (std::size_t k = 0; k < run.frames; ++k) {
+    if (x_at(k) < x) continue;
+    if (k == 0) return h.at(0);
+    const double f = (x - x_at(k - 1)) / (x_at(k) - x_at(k - 1));
+    return h.at(k - 1) + f * (h.at(k) - h.at(k - 1));
+  }
+  return kMissing;
+}
+
+std::vector<double> measure(const Campaign& c, const harness::Scenario& s, std::string& stop) {
+  const harness::RunResult result = harness::run(*c.program, s);
+  const Layout layout(c);
+  std::vector<double> values(layout.size(), kMissing);
+  for (std::size_t i = 0; i < layout.configs; ++i) {
+    const harness::ConfigRun& run = result.configs[i];
+    for (std::size_t v = 0; v < layout.variables; ++v)
+      for (std::size_t p = 0; p < layout.points; ++p)
+      {
+        const History h(run, kVariables[c.spec.variables[v]]);
+        const double at = c.spec.points[p];
+        values[layout.sample(i, v, p)] = c.spec.axis == PointAxis::time ? at_time(run, h, at) : at_x(run, h, at);
+      }
+    values[layout.scalar(i, 0)] = static_cast<double>(run.avionics->overflow_count());
+    if (run.avionics->frame_time_measured()) values[layout.scalar(i, 1)] = run.avionics->frame_time().max_us;
+    values[layout.scalar(i, 2)] = static_cast<double>(run.frames) * aircraft::kCycleSeconds;
+  }
+  stop = result.configs.front().stop;
+  return values;
+}
+
+constexpr std::array<std::pair<std::string_view, std::string_view>, Layout::kScalars> kScalarNames{{
+    {"overflows", ""}, {"worst_frame_us", "us"}, {"flown_s", "s"}}};
+
+}  // namespace
+
+Campaign parse_campaign(std::string text, const std::filesystem::path& file, const harness::Program& program) {
+  Campaign c;
+  c.scenario = harness::parse_scenario(text, file);
+  // Paired runs: each configuration flies its own aircraft through the same dispersions and seeds.
+  c.scenario.mode = harness::CompareMode::independent;
+  c.scenario.flying.clear();
+  c.spec = parse_spec(text, file, c.scenario, program);
+  c.text = std::move(text);
+  c.program = &program;
+  return c;
+}
+
+Campaign load_campaign(const std::filesystem::path& file, const harness::Program& program) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Error("cannot read the scenario " + file.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_campaign(text.str(), file, program);
+}
+
+Layout::Layout(const Campaign& c)
+    : configs(c.scenario.configs.size()), variables(c.spec.variables.size()), points(c.spec.points.size()) {}
+
+RunRecord fly(const Campaign& c, std::uint64_t run) {
+  RunRecord r;
+  r.run = run;
+  r.seed = random::derive(random::Seed{c.spec.seed}, run).value;
+  r.drawn = draw(c.spec, random::Seed{r.seed});
+  harness::Scenario s = c.scenario;
+  s.seed = r.seed;
+  apply(c.spec, r.drawn, *c.program, s);
+  try {
+    r.values = measure(c, s, r.stop);
+  } catch (const Error& e) {
+    throw Error(fmt::format("run {} (seed {}): {} (sharp montecarlo --replay {} flies it alone)", run, r.seed, e.what(), run));
+  }
+  return r;
+}
+
+std::vector<double> fly_nominal(const Campaign& c) {
+  std::string stop;
+  return measure(c, c.scenario, stop);
+}
+
+Statistics::Statistics(const Campaign& c, std::vector<double> nominal)
+    : layout_(c), nominal_(std::move(nominal)), axis_(c.spec.axis) {
+  if (nominal_.size() != layout_.size()) throw Error("the nominal run does not match the campaign's layout");
+  const auto& configs = c.scenario.configs;
+  const auto add = [&](const std::string& config, std::string_view quantity, std::string_view unit,
+                       std::optional<double> point, bool difference) {
+    Cell cell;
+    cell.config = config;
+    cell.quantity = quantity;
+    cell.unit = unit;
+    cell.point = point;
+    cell.difference = difference;
+    cells_.push_back(std::move(cell));
+  };
+  const auto add_samples = [&](const std::string& config, bool difference) {
+    for (std::size_t v : c.spec.variables)
+      for (double t : c.spec.points) add(config, kVariables[v].name, kVariables[v].unit, t, difference);
+  };
+  for (const harness::Configuration& config : configs) {
+    add_samples(config.name, false);
+    for (const auto& [name, unit] : kScalarNames) add(config.name, name, unit, std::nullopt, false);
+  }
+  for (std::size_t i = 1; i < configs.size(); ++i) add_samples(configs[i].name + "-" + configs[0].name, true);
+}
+
+void Statistics::sample(std::size_t cell, double value) {
+  if (std::isnan(value)) return;  // the run ended before this point, or has no such measurement
+  cells_[cell].report.add(value);
+  cells_[cell].block.add(value);
+}
+
+void Statistics::add(const RunRecord& r) {
+  if (r.values.size() != layout_.size()) throw Error(fmt::format("run {} does not match the campaign's layout", r.run));
+  const std::size_t samples = layout_.variables * layout_.points;
+  std::size_t cell = 0;
+  for (std::size_t i = 0; i < layout_.configs; ++i) {
+    for (std::size_t j = 0; j < samples; ++j) {
+      const std::size_t at = i * layout_.per_config() + j;
+      sample(cell++, r.values[at] - nominal_[at]);
+    }
+    for (std::size_t s = 0; s < Layout::kScalars; ++s) sample(cell++, r.values[layout_.scalar(i, s)]);
+  }
+  for (std::size_t i = 1; i < layout_.configs; ++i)
+    for (std::size_t j = 0; j < samples; ++j) sample(cell++, r.values[i * layout_.per_config() + j] - r.values[j]);
+  if (++runs_ % kBlock != 0) return;
+  for (Cell& c : cells_) {
+    c.total.merge(c.block);
+    c.block = Streaming{};
+  }
+}
+
+namespace {
+
+// The runs of a campaign flown on worker threads, handed back in any order.
+class Pool {
+ public:
+  Pool(const Campaign& c, unsigned threads) : campaign_(c) {
+    for (unsigned i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
+  }
+  ~Pool() {
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    work_.notify_all();
+    for (std::thread& t : workers_) t.join();
+  }
+  void submit(std::uint64_t run) {
+    {
+      const std::lock_guard lock(mutex_);
+      queue_.push_back(run);
+    }
+    work_.notify_one();
+  }
+  // Waits for at least one finished run; rethrows a run's failure.
+  std::vector<RunRecord> wait() {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, [&] { return !finished_.empty() || error_; });
+    if (error_) std::rethrow_exception(error_);
+    std::vector<RunRecord> out = std::move(finished_);
+    finished_.clear();
+    return out;
+  }
+
+ private:
+  void work() {
+    for (;;) {
+      std::unique_lock lock(mutex_);
+      work_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      if (stop_) return;
+      const std::uint64_t run = queue_.front();
+      queue_.pop_front();
+      lock.unlock();
+      try {
+        RunRecord r = fly(campaign_, run);
+        lock.lock();
+        finished_.push_back(std::move(r));
+      } catch (...) {
+        lock.lock();
+        if (!error_) error_ = std::current_exception();
+      }
+      done_.notify_one();
+    }
+  }
+
+  const Campaign& campaign_;
+  std::mutex mutex_;
+  std::condition_variable work_, done_;
+  std::deque<std::uint64_t> queue_;
+  std::vector<RunRecord> finished_;
+  std::exception_ptr error_;
+  bool stop_ = false;
+  std::vector<std::thread> workers_;
+};
+
+}  // namespace
+
+Outcome run_campaign(const Campaign& c, const CampaignOptions& o) {
+  if (o.shard.count == 0 || o.shard.index >= o.shard.count) throw Error("a shard is i/N with 0 <= i < N");
+  const std::uint64_t first = o.shard.first(c.spec.runs), last = o.shard.last(c.spec.runs);
+  Outcome out{Statistics(c, o.db ? o.db->nominal() : fly_nominal(c)), 0, false};
+  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  // Runs are folded in index order; at most `window` of them are in flight or waiting for their
+  // turn, so memory does not grow with the number of runs.
+  const std::uint64_t window = 4ull * threads;
+  Pool pool(c, threads);
+  std::set<std::uint64_t> in_flight, stored;  // flying now; in the database, not to be flown
+  std::map<std::uint64_t, RunRecord> ready;
+  std::uint64_t next_fold = first, next_submit = first;
+  bool stopping = false;
+  const auto fold = [&](const RunRecord& r) {
+    out.statistics.add(r);
+    ++next_fold;
+    if (o.db && (out.statistics.runs() % Statistics::kBlock == 0 || next_fold == last)) o.db->put(out.statistics);
+    if (o.progress) o.progress(next_fold - first, last - first);
+  };
+  while (next_fold < last) {
+    for (; !stopping && next_submit < last && next_submit - next_fold < window; ++next_submit)
+      if (o.db && o.db->has_run(next_submit)) {
+        stored.insert(next_submit);
+      } else {
+        in_flight.insert(next_submit);
+        pool.submit(next_submit);
+      }
+    while (next_fold < next_submit) {
+      if (const auto it = ready.find(next_fold); it != ready.end()) {
+        fold(it->second);
+        ready.erase(it);
+      } else if (stored.erase(next_fold)) {
+        fold(*o.db->run(next_fold));
+      } else {
+        break;
+      }
+    }
+    if (next_fold == last || stopping) break;  // stopped: what is folded is folded, the rest is in the database
+    if (in_flight.empty()) continue;            // everything flown is folded: submit the next window
+    for (RunRecord& r : pool.wait()) {
+      in_flight.erase(r.run);
+      if (stopping) continue;  // flown after the stop: dropped, as a kill would
+      if (o.db) o.db->put(r);
+      ready.emplace(r.run, std::move(r));
+      ++out.flown;
+      stopping = o.stop_after > 0 && out.flown >= o.stop_after;
+    }
+  }
+  out.complete = next_fold == last;
+  return out;
+}
+
+}  // namespace sharp::montecarlo

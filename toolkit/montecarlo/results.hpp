@@ -1,0 +1,26 @@
+#pragma once
+// What a campaign gives its user: the statistics side by side (both estimators) on the terminal, as
+// CSV and JSON, and the merge of shard databases into the statistics of the whole campaign.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "montecarlo/campaign.hpp"
+
+namespace sharp::montecarlo {
+
+std::string statistics_table(const Statistics& s);
+std::string statistics_csv(const Statistics& s);
+nlohmann::json statistics_json(const Campaign& c, const Statistics& s);
+
+// The statistics of every run of the shards' campaign, folded in run order: the same bits as one
+// serial campaign. sharp::Error if the shards hold different campaigns or miss a run.
+struct Merged {
+  Campaign campaign;
+  Statistics statistics;
+};
+Merged merge(const std::vector<std::filesystem::path>& shards, const harness::Program& program);
+
+}  // namespace sharp::montecarlo

@@ -1,0 +1,308 @@
+#include "montecarlo/spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "harness/cells.hpp"
+
+namespace sharp::montecarlo {
+
+namespace {
+
+using harness::Scenario;
+
+// A numeric target: the scenario value a draw is added to, and the least value the sum may take.
+struct NumericTarget {
+  std::string_view name;
+  double& (*value)(Scenario&);
+  double floor;
+};
+constexpr double kNoFloor = -std::numeric_limits<double>::infinity();
+const std::array<NumericTarget, 7> kNumericTargets{{
+    {"trim.x_ft", [](Scenario& s) -> double& { return s.trim.x_ft; }, kNoFloor},
+    {"trim.y_ft", [](Scenario& s) -> double& { return s.trim.y_ft; }, kNoFloor},
+    {"trim.height_ft", [](Scenario& s) -> double& { return s.trim.height_ft; }, 0.0},
+    {"trim.veq_kt", [](Scenario& s) -> double& { return s.trim.veq_kt; }, 1.0},
+    {"trim.gamma_deg", [](Scenario& s) -> double& { return s.trim.gamma_deg; }, -90.0},
+    {"trim.psi_deg", [](Scenario& s) -> double& { return s.trim.psi_deg; }, kNoFloor},
+    {"environment.wind_kt", [](Scenario& s) -> double& { return s.environment.wind_kt; }, 0.0},
+}};
+constexpr std::string_view kTurbulence = "environment.turbulence";
+constexpr std::string_view kCellPrefix = "stl.";
+constexpr std::array<std::string_view, 4> kTurbulenceValues{"none", "light", "moderate", "severe"};
+
+const NumericTarget* numeric_target(std::string_view name) {
+  const auto it = std::find_if(kNumericTargets.begin(), kNumericTargets.end(),
+                               [&](const NumericTarget& t) { return t.name == name; });
+  return it == kNumericTargets.end() ? nullptr : &*it;
+}
+
+std::string known_targets() {
+  std::string list;
+  for (const NumericTarget& t : kNumericTargets) list += std::string(t.name) + ", ";
+  return list + std::string(kTurbulence) + ", stl.CELL";
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+  SourcePos pos(const toml::source_region& at) const {
+    return {file_, static_cast<int>(at.begin.line), static_cast<int>(at.begin.column)};
+  }
+  [[noreturn]] void fail(const toml::node& at, const std::string& message) const {
+    throw SourceError(pos(at.source()), message);
+  }
+  void keys(const toml::table& t, std::initializer_list<std::string_view> known, std::string_view where) const {
+    for (const auto& [key, node] : t) {
+      if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
+      std::string list;
+      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
+      (void)node;
+      throw SourceError(pos(key.source()), fmt::format("unknown key '{}' in {} (known: {})", key.str(), where, list));
+    }
+  }
+  std::optional<double> number(const toml::table& t, std::string_view key) const {
+    const toml::node* n = t.get(key);
+    if (!n) return std::nullopt;
+    const auto v = n->value<double>();
+    if (!v || !std::isfinite(*v)) fail(*n, fmt::format("'{}' must be a finite number", key));
+    return *v;
+  }
+  std::uint64_t integer(const toml::node& n, std::string_view key, std::int64_t low) const {
+    const auto v = n.value_exact<std::int64_t>();
+    if (!v) fail(n, fmt::format("'{}' must be an integer", key));
+    if (*v < low) fail(n, fmt::format("'{}' must be at least {}", key, low));
+    return static_cast<std::uint64_t>(*v);
+  }
+  const toml::array& array(const toml::node& n, std::string_view key) const {
+    const toml::array* a = n.as_array();
+    if (!a || a->empty()) fail(n, fmt::format("'{}' is a non-empty array", key));
+    return *a;
+  }
+  std::string string(const toml::node& n, std::string_view what) const {
+    if (!n.is_string()) fail(n, fmt::format("{} is a string", what));
+    return std::string(*n.value<std::string_view>());
+  }
+
+ private:
+  std::string file_;
+};
+
+// The probability that a normal(mean, sigma) draw falls in [min, max].
+double normal_mass(const Dispersion& d) {
+  const auto cdf = [&](double x) { return 0.5 * std::erfc(-(x - d.mean) / (d.sigma * std::sqrt(2.0))); };
+  return cdf(d.max) - cdf(d.min);
+}
+
+void read_distribution(const Reader& r, const toml::table& t, const toml::node& item, Dispersion& d) {
+  const std::string kind = t.get("distribution") ? r.string(*t.get("distribution"), "distribution") : "normal";
+  const auto mean = r.number(t, "mean"), sigma = r.number(t, "sigma");
+  const auto min = r.number(t, "min"), max = r.number(t, "max");
+  d.min = min.value_or(d.min);
+  d.max = max.value_or(d.max);
+  const auto only = [&](std::initializer_list<std::string_view> keys) {
+    r.keys(t, keys, fmt::format("a {} dispersion", kind));
+  };
+  if (min && max && !(*min < *max)) r.fail(*t.get("max"), fmt::format("impossible bounds: max {} is not above min {}", *max, *min));
+  if (kind == "normal") {
+    only({"target", "distribution", "mean", "sigma", "min", "max"});
+    if (!sigma || !(*sigma > 0)) r.fail(sigma ? *t.get("sigma") : item, "a normal dispersion needs sigma > 0");
+    d.mean = mean.value_or(0);
+    d.sigma = *sigma;
+    // Below this, truncation by rejection would draw thousands of times per run: the bounds are a
+    // mistake rather than a distribution.
+    if (normal_mass(d) < 1e-3)
+      r.fail(item, fmt::format("impossible bounds: [{}, {}] holds {:.2g} of normal(mean {}, sigma {})", d.min, d.max,
+                               normal_mass(d), d.mean, d.sigma));
+  } else if (kind == "uniform") {
+    only({"target", "distribution", "min", "max"});
+    if (!min || !max) r.fail(item, "a uniform dispersion needs min and max");
+    d.distribution = Distribution::uniform;
+  } else if (kind == "choice") {
+    only({"target", "distribution", "values"});
+    d.distribution = Distribution::choice;
+    const toml::node* values = t.get("values");
+    if (!values) r.fail(item, "a choice dispersion needs values = [...]");
+    for (const toml::node& v : r.array(*values, "values")) d.values.push_back(r.string(v, "a choice value"));
+  } else {
+    r.fail(*t.get("distribution"), "distribution is normal, uniform or choice");
+  }
+}
+
+// The target exists, takes this kind of distribution, and its bounds keep it physical.
+void check_target(const Reader& r, const toml::table& t, const toml::node& item, const Dispersion& d,
+                  const Scenario& scenario, const harness::Program& program) {
+  const toml::node& at = *t.get("target");
+  if (d.target == kTurbulence) {
+    if (d.distribution != Distribution::choice)
+      r.fail(item, "environment.turbulence takes distribution = \"choice\", values = [\"none\", \"light\", ...]");
+    for (std::size_t i = 0; i < d.values.size(); ++i)
+      if (std::find(kTurbulenceValues.begin(), kTurbulenceValues.end(), d.values[i]) == kTurbulenceValues.end())
+        r.fail(*t.get("values")->as_array()->get(i), "a turbulence intensity is none, light, moderate or severe");
+    return;
+  }
+  if (d.distribution == Distribution::choice) r.fail(item, fmt::format("{} takes a normal or uniform distribution", d.target));
+  if (d.target.starts_with(kCellPrefix)) {
+    const std::string_view cell = std::string_view(d.target).substr(kCellPrefix.size());
+    if (!harness::find_cell(*program.block, cell)) r.fail(at, fmt::format("the STL common block has no cell {}", cell));
+    return;
+  }
+  const NumericTarget* target = numeric_target(d.target);
+  if (!target) r.fail(at, fmt::format("unknown dispersion target '{}' (known: {})", d.target, known_targets()));
+  Scenario copy = scenario;
+  const double base = target->value(copy);
+  if (base + d.min < target->floor)
+    r.fail(item, fmt::format("impossible bounds: {} = {} {:+} can go below {}; give min >= {}", d.target, base,
+                             d.min, target->floor, target->floor - base));
+}
+
+std::vector<Dispersion> read_dispersions(const Reader& r, const toml::node& node, const Scenario& scenario,
+                                         const harness::Program& program) {
+  std::vector<Dispersion> out;
+  for (const toml::node& item : r.array(node, "dispersion")) {
+    const toml::table* t = item.as_table();
+    if (!t) r.fail(item, "each [[montecarlo.dispersion]] is a table");
+    Dispersion d;
+    d.pos = r.pos(item.source());
+    if (!t->get("target")) r.fail(item, "a dispersion needs target = \"trim.x_ft\" (or another target)");
+    d.target = r.string(*t->get("target"), "target");
+    if (std::any_of(out.begin(), out.end(), [&](const Dispersion& o) { return o.target == d.target; }))
+      r.fail(*t->get("target"), fmt::format("{} is dispersed twice", d.target));
+    read_distribution(r, *t, item, d);
+    check_target(r, *t, item, d, scenario, program);
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::vector<std::size_t> read_variables(const Reader& r, const toml::node& node) {
+  std::vector<std::size_t> out;
+  for (const toml::node& v : r.array(node, "variables")) {
+    const std::string name = r.string(v, "a variable");
+    const auto it = std::find_if(kVariables.begin(), kVariables.end(), [&](const Variable& k) { return k.name == name; });
+    if (it == kVariables.end()) {
+      std::string list;
+      for (const Variable& k : kVariables) list += (list.empty() ? "" : ", ") + std::string(k.name);
+      r.fail(v, fmt::format("unknown variable '{}' (known: {})", name, list));
+    }
+    out.push_back(static_cast<std::size_t>(it - kVariables.begin()));
+  }
+  return out;
+}
+
+std::vector<double> read_points(const Reader& r, const toml::node& node, PointAxis axis, double duration_s) {
+  std::vector<double> out;
+  for (const toml::node& p : r.array(node, axis == PointAxis::time ? "points_s" : "points_x_ft")) {
+    const auto t = p.value<double>();
+    if (!t || !std::isfinite(*t)) r.fail(p, axis == PointAxis::time ? "a point is a time in seconds" : "a point is a position along x in feet");
+    if (axis == PointAxis::time && (*t < 0 || *t >= duration_s))
+      r.fail(p, fmt::format("a point is a time in [0, {}) s, the scenario's operate time", duration_s));
+    if (!out.empty() && *t <= out.back()) r.fail(p, "the points are in increasing order");
+    out.push_back(*t);
+  }
+  return out;
+}
+
+// Ten points, evenly spaced over the operate time, the last one frame before its end.
+std::vector<double> default_points(double duration_s) {
+  std::vector<double> out;
+  const double last = std::max(0.0, duration_s - aircraft::kCycleSeconds);
+  for (int i = 1; i <= 10; ++i) out.push_back(std::round(last * i / 10.0 / aircraft::kCycleSeconds) * aircraft::kCycleSeconds);
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+double truncated_normal(const Dispersion& d, random::Stream& s) {
+  // The bounds hold at least 1e-3 of the mass (parse_spec), so this ends in 1000 draws on average.
+  for (;;) {
+    const double x = d.mean + d.sigma * s.normal();
+    if (x >= d.min && x <= d.max) return x;
+  }
+}
+
+}  // namespace
+
+Spec parse_spec(std::string_view text, const std::filesystem::path& file, const Scenario& scenario,
+                const harness::Program& program) {
+  const Reader r(file.string());
+  toml::table doc;
+  try {
+    doc = toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw SourceError(r.pos(e.source()), std::string(e.description()));
+  }
+  Spec spec;
+  spec.seed = scenario.seed;
+  spec.points = default_points(scenario.duration_s);
+  for (std::size_t i = 0; i < kStatVariables; ++i) spec.variables.push_back(i);
+  const toml::node* node = doc.get("montecarlo");
+  if (!node) return spec;
+  const toml::table* t = node->as_table();
+  if (!t) r.fail(*node, "'montecarlo' must be a table");
+  r.keys(*t, {"runs", "seed", "points_s", "points_x_ft", "variables", "dispersion"}, "[montecarlo]");
+  if (const toml::node* n = t->get("runs")) spec.runs = r.integer(*n, "runs", 1);
+  if (const toml::node* n = t->get("seed")) spec.seed = r.integer(*n, "seed", 0);
+  const toml::node* times = t->get("points_s");
+  const toml::node* positions = t->get("points_x_ft");
+  if (times && positions) r.fail(*positions, "the points are times (points_s) or positions (points_x_ft), not both");
+  if (times) spec.points = read_points(r, *times, PointAxis::time, scenario.duration_s);
+  if (positions) {
+    spec.axis = PointAxis::x;
+    spec.points = read_points(r, *positions, PointAxis::x, scenario.duration_s);
+  }
+  if (const toml::node* n = t->get("variables")) spec.variables = read_variables(r, *n);
+  if (const toml::node* n = t->get("dispersion")) spec.dispersions = read_dispersions(r, *n, scenario, program);
+  return spec;
+}
+
+std::vector<double> draw(const Spec& spec, random::Seed run_seed) {
+  std::vector<double> out;
+  for (const Dispersion& d : spec.dispersions) {
+    random::Stream s(run_seed, random::stream_id("montecarlo." + d.target));
+    switch (d.distribution) {
+      case Distribution::normal: out.push_back(truncated_normal(d, s)); break;
+      case Distribution::uniform: out.push_back(d.min + (d.max - d.min) * s.uniform()); break;
+      case Distribution::choice:
+        out.push_back(std::floor(s.uniform() * static_cast<double>(d.values.size())));
+        break;
+    }
+  }
+  return out;
+}
+
+void apply(const Spec& spec, const std::vector<double>& drawn, const harness::Program& program, Scenario& scenario) {
+  using aircraft::environment::TurbulenceSeverity;
+  for (std::size_t i = 0; i < spec.dispersions.size(); ++i) {
+    const Dispersion& d = spec.dispersions[i];
+    if (d.target == kTurbulence) {
+      const std::string& v = d.values[static_cast<std::size_t>(drawn[i])];
+      if (v == "none") scenario.environment.turbulence.reset();
+      else if (v == "light") scenario.environment.turbulence = TurbulenceSeverity::light;
+      else if (v == "moderate") scenario.environment.turbulence = TurbulenceSeverity::moderate;
+      else scenario.environment.turbulence = TurbulenceSeverity::severe;
+    } else if (d.target.starts_with(kCellPrefix)) {
+      // Offset from the value the run would set: the scenario's [stl], or else BLOCK DATA.
+      const std::string cell = d.target.substr(kCellPrefix.size());
+      const int number = *harness::find_cell(*program.block, cell);
+      double base = 0;
+      for (const auto& [c, v] : program.block_data)
+        if (c == number) base = v;
+      for (const harness::CellValue& c : scenario.cells)
+        if (c.cell == cell) base = c.value;
+      scenario.cells.push_back({cell, base + drawn[i], d.pos});
+    } else {
+      numeric_target(d.target)->value(scenario) += drawn[i];
+    }
+  }
+}
+
+std::string drawn_text(const Dispersion& d, double drawn) {
+  if (d.distribution == Distribution::choice) return d.values[static_cast<std::size_t>(drawn)];
+  return fmt::format("{}", drawn);
+}
+
+}  // namespace sharp::montecarlo

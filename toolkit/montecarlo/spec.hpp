@@ -1,0 +1,91 @@
+#pragma once
+// A campaign as the scenario file declares it, in its [montecarlo] table (docs/montecarlo.md): how
+// many runs from which seed, the variables and the points where their statistics are kept, and the
+// dispersions, each a target of the scenario with a distribution and bounds. Everything is checked
+// against the scenario and the program before any run: a fault is a sharp::SourceError at the
+// offending key.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "harness/routine.hpp"
+#include "harness/scenario.hpp"
+#include "random/random.hpp"
+#include "support/error.hpp"
+
+namespace sharp::montecarlo {
+
+// A variable whose statistics a campaign keeps: a recorded trajectory column (harness::kTrajectory),
+// or its rate over one frame. The first five are the STAT routine's (Table 4.9).
+struct Variable {
+  std::string_view name;
+  std::string_view unit;
+  std::string_view column;  // the harness::kTrajectory variable it reads
+  bool rate = false;        // its change over the frame before the point, per second
+};
+inline constexpr std::array<Variable, 16> kVariables{{
+    {"along_track", "ft", "x"},
+    {"cross_track", "ft", "y"},
+    {"altitude", "ft", "height"},
+    {"airspeed", "kt", "airspeed"},
+    {"airspeed_rate", "kt/s", "airspeed", true},
+    {"theta", "deg", "theta"},
+    {"phi", "deg", "phi"},
+    {"psi", "deg", "psi"},
+    {"q", "deg/s", "q"},
+    {"p", "deg/s", "p"},
+    {"r", "deg/s", "r"},
+    {"elevator", "deg", "elevator"},
+    {"aileron", "deg", "aileron"},
+    {"rudder", "deg", "rudder"},
+    {"pclp", "deg", "pclp"},
+    {"time", "s", ""},  // the operate time: at points along x, the time of arrival
+}};
+inline constexpr std::size_t kStatVariables = 5;  // the default: STAT's five
+
+// Where the statistics are kept: at operate times, or where the aircraft crosses positions along x
+// (the report's stations on the approach).
+enum class PointAxis : std::uint8_t { time, x };
+
+enum class Distribution : std::uint8_t { normal, uniform, choice };
+
+struct Dispersion {
+  std::string target;  // trim.x_ft, environment.wind_kt, environment.turbulence, stl.CELL, ...
+  Distribution distribution = Distribution::normal;
+  double mean = 0, sigma = 0;  // normal, before truncation to [min, max]
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  std::vector<std::string> values;  // choice: drawn with equal probability
+  SourcePos pos;
+};
+
+struct Spec {
+  std::uint64_t runs = 100;
+  std::uint64_t seed = 0;              // default: the scenario's seed
+  PointAxis axis = PointAxis::time;
+  std::vector<double> points;          // operate times (s) or positions along x (ft), increasing
+  std::vector<std::size_t> variables;  // indices of kVariables
+  std::vector<Dispersion> dispersions;
+};
+
+// The [montecarlo] table of the scenario file `text` (named `file` in messages); `scenario` is that
+// file already parsed, `program` the avionics it runs (for stl.CELL targets).
+Spec parse_spec(std::string_view text, const std::filesystem::path& file, const harness::Scenario& scenario,
+                const harness::Program& program);
+
+// One run's draws, one per dispersion (a choice draws the index of its value), from the stream of
+// (run seed, target): adding or removing a dispersion leaves the others' draws unchanged.
+std::vector<double> draw(const Spec& spec, random::Seed run_seed);
+// The scenario with the draws applied: offsets added to the trim, wind and STL cells, the
+// turbulence intensity replaced.
+void apply(const Spec& spec, const std::vector<double>& drawn, const harness::Program& program,
+           harness::Scenario& scenario);
+
+// "0.25" for a number, the chosen value's name for a choice.
+std::string drawn_text(const Dispersion& d, double drawn);
+
+}  // namespace sharp::montecarlo
