@@ -22,8 +22,10 @@ add_library(sharp_options INTERFACE)
 target_compile_options(sharp_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion $<$<BOOL:${SHARP_WERROR}>:-Werror>)
 if(SHARP_SANITIZE)
+  # GCC 12's -Wmaybe-uninitialized misfires on libstdc++'s own std::regex and std::function under the
+  # sanitizers' instrumentation; the release build keeps the warning for our code.
   target_compile_options(sharp_options INTERFACE -fsanitize=address,undefined
-                         -fno-sanitize-recover=all -fno-omit-frame-pointer)
+                         -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   target_link_options(sharp_options INTERFACE -fsanitize=address,undefined)
 endif()
 

@@ -15,6 +15,8 @@ packages=(
   libeigen3-dev libboost-dev libcli11-dev catch2 libfmt-dev nlohmann-json3-dev
   libbenchmark-dev
   libtomlplusplus-dev      # scenario files (toolkit/harness)
+  clang                    # tests/fuzz: the deck parser's libFuzzer target
+  libsqlite3-dev           # the Monte Carlo campaign database (toolkit/montecarlo)
   chromium-headless-shell  # tests/report: the HTML report is checked in a real browser
 )
 

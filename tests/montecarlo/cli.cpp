@@ -72,7 +72,7 @@ TEST_CASE("a killed campaign resumed, and a sharded one merged, give the uninter
   }
 }
 
-TEST_CASE("--replay flies one run alone; a bad campaign fails before any run", "[montecarlo][cli]") {
+TEST_CASE("sharp montecarlo --replay flies one run alone, and a bad campaign fails before any run", "[montecarlo][cli]") {
   Scratch dir("montecarlo-cli-replay");
   const auto replay = dir.sharp(campaign("--replay 5"));
   REQUIRE(replay.exit_code == 0);

@@ -10,4 +10,11 @@ target_link_libraries(sharp PRIVATE sharp_avionics_fixed)  # `sharp demo`: LATIN
 target_sources(sharp PRIVATE stl.cpp)
 target_link_libraries(sharp PRIVATE sharp_stl)
 target_sources(sharp PRIVATE compare.cpp equiv.cpp bench.cpp)  # docs/harness.md, docs/benchmarks.md
+target_sources(sharp PRIVATE budget.cpp)  # docs/budget.md
 target_link_libraries(sharp PRIVATE sharp_harness sharp_report sharp_program sharp_bench_workloads)
+target_sources(sharp PRIVATE run.cpp)  # run, convert: docs/decks.md
+target_link_libraries(sharp PRIVATE sharp_deck)
+target_sources(sharp PRIVATE new_routine.cpp)  # docs/new-routine.md
+target_link_libraries(sharp PRIVATE sharp_scaffold)
+target_sources(sharp PRIVATE montecarlo.cpp)  # montecarlo, merge: docs/montecarlo.md
+target_link_libraries(sharp PRIVATE sharp_montecarlo)

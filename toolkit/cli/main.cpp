@@ -16,9 +16,13 @@ int main(int argc, char** argv) {
   sharp::cli::add_debug_command(app);
   sharp::cli::add_trim_command(app);
   sharp::cli::add_stl_command(app);
+  sharp::cli::add_new_routine_command(app);
   sharp::cli::add_compare_command(app);
+  sharp::cli::add_run_commands(app);
   sharp::cli::add_equiv_commands(app);
   sharp::cli::add_bench_command(app);
+  sharp::cli::add_budget_command(app);
+  sharp::cli::add_montecarlo_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

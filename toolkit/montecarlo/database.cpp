@@ -1,5 +1,7 @@
 #include "montecarlo/database.hpp"
 
+#include <functional>
+
 #include <bit>
 #include <cstring>
 
@@ -97,16 +99,34 @@ void Database::open(int flags) {
   sqlite3_busy_timeout(db_, 5000);
 }
 
+// A constructor that throws after opening runs no destructor: it closes the connection itself.
+void Database::closing_on_error(const std::function<void()>& check) {
+  try {
+    check();
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
 Database::Database(const std::filesystem::path& file) : file_(file) {
   if (!std::filesystem::exists(file)) throw Error("no campaign database " + file.string());
   open(SQLITE_OPEN_READWRITE);
-  Statement s(db_, "SELECT count(*) FROM sqlite_master WHERE name = 'campaign'");
-  if (!s.step() || s.u64(0) == 0) throw Error(file.string() + " is not a campaign database");
+  closing_on_error([&] {
+    Statement s(db_, "SELECT count(*) FROM sqlite_master WHERE name = 'campaign'");
+    if (!s.step() || s.u64(0) == 0) throw Error(file.string() + " is not a campaign database");
+  });
 }
 
 Database::Database(const std::filesystem::path& file, const Campaign& c, const std::vector<double>& nominal)
     : file_(file) {
   open(SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  closing_on_error([&] { prepare(c, nominal); });
+}
+
+void Database::prepare(const Campaign& c, const std::vector<double>& nominal) {
+  const auto& file = file_;
   // WAL with NORMAL synchronisation: a commit survives the process being killed (the case);
   // only a power cut may lose the last commits.
   exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL;");

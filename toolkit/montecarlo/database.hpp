@@ -46,6 +46,8 @@ class Database {
   std::string meta(const char* key) const;
   void set_meta(const char* key, const std::string& value) const;
   void open(int flags);
+  void closing_on_error(const std::function<void()>& check);
+  void prepare(const Campaign& c, const std::vector<double>& nominal);  // create, or check it is this campaign
 
   std::filesystem::path file_;
   sqlite3* db_ = nullptr;
