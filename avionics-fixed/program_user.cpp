@@ -6,9 +6,13 @@
 
 #include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "scaffold/plan.hpp"
 // sharp new-routine: includes above this line
 
 namespace sharp::stoland {
+
+// The scaffold, in the toolkit, cannot include the block it adds cells to: its last cell is checked here.
+static_assert(scaffold::kLastCell == static_cast<int>(stl::kCells), "sharp new-routine's last cell is the block's");
 namespace {
 
 namespace cell = sharp::stl;
