@@ -31,7 +31,8 @@ TEST_CASE("sharp stl --json gives every cell and alias with its scale and addres
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["block"] == "STL");
   CHECK(j["size"] == 1600);
-  CHECK(j["plan"]["first"] == "000100");
+  CHECK(j["plan"]["windows"][0]["first"] == "000100");
+  CHECK(j["plan"]["windows"][1]["last"] == "006377");
   CHECK(j["cells"].size() == sharp::stl::table().cells().size());
   CHECK(j["aliases"].size() == sharp::stl::table().aliases().size());
   bool found = false;

@@ -166,8 +166,7 @@ TEST_CASE("cells are found by name, alias, element, label and number") {
 
 TEST_CASE("allocation: report addresses kept, the rest first fit in cell order, deterministic") {
   AddressPlan plan;
-  plan.first = 0100;
-  plan.last = 0117;  // 16 words
+  plan.windows = {{0100, 0117}};  // 16 words
   // A report address inside the window is skipped; an array needs a run of free words.
   std::vector<CellSpec> cells = {cell("IA1", 1), array("IAR", 2, 4), cell("IA6", 6, 010102), cell("IA7", 7),
                                  array("IBR", 8, 3), cell("IA11", 11, 012003)};
@@ -191,8 +190,17 @@ TEST_CASE("allocation: report addresses kept, the rest first fit in cell order, 
 
   cells.push_back(array("IFULL", 20, 7));  // 16 - 10 = 6 words left
   check_refused(cells, "no room for IFULL (7 words) in offsets 0100..0117 of bank 1", plan);
-  plan.last = 010000;
+  plan.windows = {{0100, 010000}};
   check_refused({cell("IX", 1)}, "the allocation window 100..10000 is not inside a bank of 4096 words", plan);
+  plan.windows = {{0100, 0117}, {0110, 0130}};
+  check_refused({cell("IX", 1)}, "the allocation windows 100..117 and 110..130 overlap", plan);
+
+  // An array does not straddle two windows: it takes the first window with room for it.
+  plan.windows = {{0100, 0103}, {0104, 0117}};
+  const CommonBlock split = build({array("IAR", 1, 3), array("IBR", 4, 3)}, plan);
+  CHECK(split.find("IAR")->address == 010100);
+  CHECK(split.find("IBR")->address == 010104);
+  check_refused({array("IBIG", 1, 15)}, "no room for IBIG (15 words) in offsets 0100..0103, 0104..0117 of bank 1", plan);
 }
 
 TEST_CASE("to_word and to_physical convert by the covering cell's scale") {

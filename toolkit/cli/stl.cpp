@@ -45,6 +45,12 @@ json spec_json(const common::CellSpec& c) {
           {"alias_index", c.alias_index}};
 }
 
+json windows_json(const common::AddressPlan& plan) {
+  json windows = json::array();
+  for (const common::Window& w : plan.windows) windows.push_back({{"first", octal(w.first)}, {"last", octal(w.last)}});
+  return windows;
+}
+
 json table_json(const common::CommonBlock& block) {
   json cells = json::array();
   for (const auto& c : block.cells()) cells.push_back(spec_json(c));
@@ -54,7 +60,7 @@ json table_json(const common::CommonBlock& block) {
   return {{"block", block.name()},
           {"array", block.declaration().array},
           {"size", block.size()},
-          {"plan", {{"bank", plan.bank}, {"first", octal(plan.first)}, {"last", octal(plan.last)}}},
+          {"plan", {{"bank", plan.bank}, {"windows", windows_json(plan)}}},
           {"cells", cells},
           {"aliases", aliases}};
 }

@@ -62,12 +62,19 @@ class Builder {
   std::uint32_t absolute(std::uint32_t offset) const { return plan_.bank * plan_.bank_words + offset; }
 
   void check_plan() const {
-    if (plan_.first > plan_.last || plan_.last >= plan_.bank_words)
-      fail(fmt::format("the allocation window {:o}..{:o} is not inside a bank of {} words", plan_.first, plan_.last,
-                       plan_.bank_words));
-    if (absolute(plan_.last) >= plan_.memory_words)
-      fail(fmt::format("the allocation window of bank {} is beyond the memory of {} words", plan_.bank,
-                       plan_.memory_words));
+    for (std::size_t i = 0; i < plan_.windows.size(); ++i) {
+      const Window& w = plan_.windows[i];
+      if (w.first > w.last || w.last >= plan_.bank_words)
+        fail(fmt::format("the allocation window {:o}..{:o} is not inside a bank of {} words", w.first, w.last,
+                         plan_.bank_words));
+      if (absolute(w.last) >= plan_.memory_words)
+        fail(fmt::format("the allocation window of bank {} is beyond the memory of {} words", plan_.bank,
+                         plan_.memory_words));
+      for (std::size_t j = 0; j < i; ++j)
+        if (w.first <= plan_.windows[j].last && plan_.windows[j].first <= w.last)
+          fail(fmt::format("the allocation windows {:o}..{:o} and {:o}..{:o} overlap", plan_.windows[j].first,
+                           plan_.windows[j].last, w.first, w.last));
+    }
   }
 
   void check_spec(CellSpec& s) const {
@@ -177,29 +184,36 @@ class Builder {
         fail(fmt::format("{} at {:06o} and {} at {:06o} share a word", fixed[i - 1]->name, fixed[i - 1]->address,
                          c.name, c.address));
     }
-    const std::uint32_t lo = absolute(plan_.first);
-    const std::uint32_t hi = absolute(plan_.last);
-    std::vector<bool> taken(hi - lo + 1, false);
-    for (const CellSpec* c : fixed)
-      for (std::uint32_t a = c->address; a < c->address + static_cast<std::uint32_t>(c->count); ++a)
-        if (a >= lo && a <= hi) taken[a - lo] = true;
+    std::vector<std::vector<bool>> taken;
+    for (const Window& w : plan_.windows) {
+      const std::uint32_t lo = absolute(w.first);
+      std::vector<bool>& t = taken.emplace_back(w.last - w.first + 1, false);
+      for (const CellSpec* c : fixed)
+        for (std::uint32_t a = c->address; a < c->address + static_cast<std::uint32_t>(c->count); ++a)
+          if (a >= lo && a - lo < t.size()) t[a - lo] = true;
+    }
     for (CellSpec& c : cells)
-      if (c.address == 0) c.address = first_fit(c, taken, lo);
+      if (c.address == 0) c.address = first_fit(c, taken);
   }
 
-  std::uint32_t first_fit(const CellSpec& c, std::vector<bool>& taken, std::uint32_t lo) const {
+  // An array takes consecutive words of one window.
+  std::uint32_t first_fit(const CellSpec& c, std::vector<std::vector<bool>>& taken) const {
     const auto n = static_cast<std::size_t>(c.count);
-    std::size_t run = 0;
-    for (std::size_t i = 0; i < taken.size(); ++i) {
-      run = taken[i] ? 0 : run + 1;
-      if (run < n) continue;
-      const std::size_t start = i + 1 - n;
-      std::fill(taken.begin() + static_cast<std::ptrdiff_t>(start), taken.begin() + static_cast<std::ptrdiff_t>(i + 1),
-                true);
-      return lo + static_cast<std::uint32_t>(start);
+    for (std::size_t w = 0; w < taken.size(); ++w) {
+      std::size_t run = 0;
+      for (std::size_t i = 0; i < taken[w].size(); ++i) {
+        run = taken[w][i] ? 0 : run + 1;
+        if (run < n) continue;
+        const std::size_t start = i + 1 - n;
+        std::fill(taken[w].begin() + static_cast<std::ptrdiff_t>(start),
+                  taken[w].begin() + static_cast<std::ptrdiff_t>(i + 1), true);
+        return absolute(plan_.windows[w].first) + static_cast<std::uint32_t>(start);
+      }
     }
-    fail(fmt::format("no room for {} ({} words) in offsets {:04o}..{:04o} of bank {}", c.name, c.count, plan_.first,
-                     plan_.last, plan_.bank));
+    std::string windows;
+    for (const Window& w : plan_.windows)
+      windows += fmt::format("{}{:04o}..{:04o}", windows.empty() ? "" : ", ", w.first, w.last);
+    fail(fmt::format("no room for {} ({} words) in offsets {} of bank {}", c.name, c.count, windows, plan_.bank));
   }
 
   std::string_view block_;

@@ -46,12 +46,18 @@ struct CellSpec {
   double lsb() const;  // the physical value of one count
 };
 
+// Offsets first..last of a bank, both included.
+struct Window {
+  std::uint32_t first = 0, last = 0;
+  bool holds(std::uint32_t offset) const { return offset >= first && offset <= last; }
+};
+
 // Where cells without an address from the sources are placed: first fit, in cell-number order, in
-// the offsets first..last of one bank.
+// the windows of one bank, in their order. The second window of the STL block was taken from free
+// code space in bank 1 when the navigation cells outgrew the first (docs/stl.md).
 struct AddressPlan {
   std::uint32_t bank = 1;
-  std::uint32_t first = 0100;
-  std::uint32_t last = 02337;
+  std::vector<Window> windows{{0100, 02337}, {06200, 06377}};
   std::uint32_t bank_words = isa::MachineConfig{}.bank_words;
   std::uint32_t memory_words = isa::MachineConfig{}.memory_words;
 };

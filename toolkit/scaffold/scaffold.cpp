@@ -197,12 +197,18 @@ int free_slot(const SourceTree& tree, int bank) {
   const common::AddressPlan stl;
   const auto bank_words = static_cast<int>(stl.bank_words);
   const std::set<std::uint32_t> words = occupied(tree);
+  const bool stl_bank = bank == static_cast<int>(stl.bank);
+  const auto in_stl = [&](int offset) {
+    return stl_bank && std::any_of(stl.windows.begin(), stl.windows.end(), [&](const common::Window& w) {
+             return w.first < static_cast<std::uint32_t>(offset + kSlotWords) && static_cast<std::uint32_t>(offset) <= w.last;
+           });
+  };
   const auto used = [&](int offset) {
     const auto first = static_cast<std::uint32_t>(bank * bank_words + offset);
     const auto it = words.lower_bound(first);
-    return it != words.end() && *it < first + kSlotWords;
+    return in_stl(offset) || (it != words.end() && *it < first + kSlotWords);
   };
-  const int floor = bank == static_cast<int>(stl.bank) ? static_cast<int>(stl.last) + 1 : 0;
+  const int floor = stl_bank ? static_cast<int>(stl.windows.front().last) + 1 : 0;
   for (int slot = bank_words - kSlotWords; slot >= floor; slot -= kSlotWords)
     if (!used(slot)) return slot;
   throw Error(fmt::format("bank {} has no free {}-word slot above {:05o} (docs/new-routine.md, \"The listing's place\")",
