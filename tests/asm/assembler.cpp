@@ -227,8 +227,8 @@ TEST_CASE("ORG, BANK, EQU, RES and the location counter") {
   CHECK(error_of("         ORG'010000\n") == "main.s:1:14: ORG offset 010000 is outside 0..4095 (07777)");
   CHECK(error_of("         BANK'8\n") == "main.s:1:15: the bank 8 is outside 0..7 (07)");
   CHECK(error_of("         ORG'L\nL        DATA'0\n") ==
-        "main.s:1:14: 'L' must be defined above this line (ORG, BANK, RES and EQU are evaluated "
-        "where they stand)");
+        "main.s:1:14: 'L' must be defined above this line (ORG, BANK, SRBANK, RES and EQU are "
+        "evaluated where they stand)");
   CHECK(error_of("         EQU'1\n") == "main.s:1:10: EQU needs a label: NAME EQU'VALUE");
   CHECK(error_of("X        ORG'1\n") == "main.s:1:1: ORG takes no label");
   CHECK(error_of("         RES'0\n") == "main.s:1:14: RES reserves at least one word");

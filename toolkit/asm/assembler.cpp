@@ -50,6 +50,10 @@ struct Plan {
   std::uint32_t words = 0;
   std::vector<Expression> items;  // DATA and CON
   bool ok = true;
+  // What the line declares about SR for the words below it; pass 2 follows these in source order.
+  enum class SrEvent : std::uint8_t { none, reset, declare, unknown };
+  SrEvent sr_event = SrEvent::none;
+  std::optional<unsigned> sr_bank;  // declare: the data bank; none for SRBANK'P
 };
 
 std::optional<image::WordKind> word_kind(Plan::Kind k) {
@@ -86,14 +90,14 @@ class SymbolTable : public SymbolLookup {
   std::map<std::string, SymbolEntry, std::less<>> entries;
 };
 
-// Pass 1 evaluates ORG, BANK, RES and EQU as it reads them, so they see only the symbols above.
+// Pass 1 evaluates ORG, BANK, SRBANK, RES and EQU as it reads them, so they see only the symbols above.
 class SymbolsAbove : public SymbolLookup {
  public:
   explicit SymbolsAbove(const SymbolTable& table) : table_(table) {}
   const Value* find(std::string_view name) const override { return table_.find(name); }
   std::string undefined(std::string_view name) const override {
-    return fmt::format("'{}' must be defined above this line (ORG, BANK, RES and EQU are evaluated "
-                       "where they stand)",
+    return fmt::format("'{}' must be defined above this line (ORG, BANK, SRBANK, RES and EQU are "
+                       "evaluated where they stand)",
                        name);
   }
 
@@ -112,8 +116,10 @@ class Assembler {
   Assembly run() {
     for (std::size_t i = 0; i < lines_.size(); ++i) guarded(i, [&] { place(i); });
     end_file_section();
-    for (std::size_t i = 0; i < lines_.size(); ++i)
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      follow_sr(i);
       if (plans_[i].ok) guarded(i, [&] { encode(i); });
+    }
     if (!diagnostics_.empty()) fail();
     std::vector<ListingLine> lines = listing();
     return {finish_image(), std::move(lines)};
@@ -154,6 +160,7 @@ class Assembler {
     if (lines_[i].file_instance != file_instance_) {
       end_file_section();
       file_instance_ = lines_[i].file_instance;
+      plans_[i].sr_event = Plan::SrEvent::reset;
     }
     if (!lines_[i].fields) {  // the reader reported why
       plans_[i].ok = false;
@@ -173,6 +180,9 @@ class Assembler {
   void place_directive(std::size_t i, const DirectiveInfo& d) {
     const SplitLine& f = fields(i);
     if (d.directive == Directive::INCLUDE) return close_routine();  // read, and checked, by the reader
+    if (d.directive == Directive::SRBANK) plans_[i].sr_event = Plan::SrEvent::unknown;  // until it checks
+    if (d.directive == Directive::ROUTINE || d.directive == Directive::ORG || d.directive == Directive::BANK)
+      plans_[i].sr_event = Plan::SrEvent::reset;
     if (d.directive == Directive::EQU) {
       if (!f.label.present()) throw SourceError(at(i, f.operation.column), "EQU needs a label: NAME EQU'VALUE");
     } else if (f.label.present() && !takes_label(d.directive)) {
@@ -184,6 +194,7 @@ class Assembler {
     switch (d.directive) {
       case Directive::ORG: return origin(i);
       case Directive::BANK: return bank(i);
+      case Directive::SRBANK: return sr_bank(i);
       case Directive::EQU: return equate(i);
       case Directive::DATA:
       case Directive::CON: return word_list(i, d.directive == Directive::DATA ? Plan::Kind::data : Plan::Kind::constant);
@@ -228,6 +239,19 @@ class Assembler {
     bank_ = static_cast<std::uint32_t>(number_in(v, e, i, machine_.banks() - 1, "the bank"));
     close_routine();
     location_ = bank_ * machine_.bank_words;
+  }
+
+  // SRBANK'N or SRBANK'P. SR can number 16 banks (isa::sr_bank), and only those the machine has.
+  void sr_bank(std::size_t i) {
+    Plan& plan = plans_[i];
+    if (fields(i).operand.text == kSrOff) {
+      plan.sr_bank.reset();
+    } else {
+      const auto [e, v] = evaluate_above(i);
+      const std::uint32_t max = std::min(machine_.banks(), std::uint32_t{isa::kSrBanks}) - 1;
+      plan.sr_bank = static_cast<unsigned>(number_in(v, e, i, max, "the SR data bank"));
+    }
+    plan.sr_event = Plan::SrEvent::declare;
   }
 
   void equate(std::size_t i) {
@@ -335,6 +359,89 @@ class Assembler {
     report(i, SourceError(at(i, fields(i).operation.column), "ROUTINE is not followed by a word in its file"));
   }
 
+  // ---- pass 2: the SR declarations (docs/assembler.md, "Routines in another bank") ----
+
+  void follow_sr(std::size_t i) {
+    const Plan& plan = plans_[i];
+    switch (plan.sr_event) {
+      case Plan::SrEvent::none: return;
+      case Plan::SrEvent::reset: sr_ = {}; return;
+      case Plan::SrEvent::unknown: sr_.unknown = true; return;
+      case Plan::SrEvent::declare: {
+        // Declaring what SR already is needs no new ENTSR.
+        const bool already = !sr_.unknown && sr_.set && sr_.bank == plan.sr_bank;
+        sr_ = {plan.sr_bank, i, already, false};
+        return;
+      }
+    }
+  }
+
+  static std::string sr_operand(const std::optional<unsigned>& bank) {
+    return bank ? std::to_string(*bank) : std::string(kSrOff);
+  }
+  static std::string data_bank_text(const std::optional<unsigned>& bank) {
+    return bank ? fmt::format("data bank {}", *bank) : std::string("SR off");
+  }
+  std::string line_text(std::size_t i) const { return fmt::format("{}:{}", lines_[i].pos.file, lines_[i].pos.line); }
+
+  // "SRBANK'1 at main.s:3 declares data bank 1", or the SR-off start of a section.
+  std::string declaration_text() const {
+    if (!sr_.declared_at) return "SR is off here (every file, BANK, ORG and ROUTINE starts with SR off)";
+    return fmt::format("SRBANK'{} at {} declares {}", sr_operand(sr_.bank), line_text(*sr_.declared_at),
+                       data_bank_text(sr_.bank));
+  }
+
+  // The bank a memory operand must be in: the declared SR bank for a data instruction, else the
+  // bank of P; and the reason, for the out-of-window message.
+  std::uint32_t operand_bank(std::size_t i, const isa::Instruction& in, const Value& v) const {
+    if (in.bank == isa::Bank::data && sr_.unknown && v.address && v.number >= 0)  // after a faulty SRBANK
+      return static_cast<std::uint32_t>(v.number / machine_.bank_words);        // no guess to check against
+    return data_in_sr_bank(in) ? *sr_.bank : bank_of(i);
+  }
+  std::string operand_bank_reason(const isa::Instruction& in) const {
+    return data_in_sr_bank(in) ? fmt::format("its data bank, as {}", declaration_text()) : std::string();
+  }
+  bool data_in_sr_bank(const isa::Instruction& in) const {
+    return in.bank == isa::Bank::data && !sr_.unknown && sr_.bank.has_value();
+  }
+
+  static bool sets_sr(const isa::Instruction& in) { return in.op == isa::Op::ENTSR || in.op == isa::Op::STRSR; }
+
+  // The code must make the declaration true before it relies on it, and keep SR off across calls.
+  void check_sr(std::size_t i, const isa::Instruction& in, std::uint32_t field) const {
+    if (sr_.unknown) return;
+    const SplitLine& f = fields(i);
+    const std::string statement = f.operand.present() ? f.operation.text + "'" + f.operand.text : f.operation.text;
+    if (sets_sr(in)) {
+      const std::optional<unsigned> selected =
+          in.op == isa::Op::ENTSR ? isa::sr_data_bank(field) : std::optional<unsigned>();
+      if (selected != sr_.bank)
+        throw SourceError(at(i, f.operation.column),
+                          fmt::format("{} {}, but {}; write SRBANK'{} above it", statement,
+                                      selected ? fmt::format("selects data bank {}", *selected) : "turns SR off",
+                                      declaration_text(), sr_operand(selected)));
+      return;
+    }
+    if (in.bank == isa::Bank::data && in.operand == isa::Operand::memory && !sr_.set)
+      throw SourceError(at(i, f.operation.column),
+                        fmt::format("{} addresses {} as {}, but no {} comes between that line and this one",
+                                    f.operation.text, sr_.bank ? data_bank_text(sr_.bank) : "the bank of P",
+                                    declaration_text(), sr_setting_text()));
+    if (isa::is_linkage(in.op) && (sr_.bank || !sr_.set))
+      throw SourceError(at(i, f.operation.column),
+                        fmt::format("{} is a call or return, but {}{}: routines are entered and left with "
+                                    "SR off; turn it off above this line (SRBANK'{}, then STRSR or ENTSR'0)",
+                                    f.operation.text, declaration_text(),
+                                    sr_.set ? "" : fmt::format(" and no {} has come since", sr_setting_text()),
+                                    kSrOff));
+  }
+
+  // The instruction that makes the current declaration true.
+  std::string sr_setting_text() const {
+    if (sr_.bank) return fmt::format("ENTSR'0{:o}", isa::sr_selecting(*sr_.bank));
+    return "STRSR or ENTSR with SR bit 3 clear";
+  }
+
   // ---- pass 2: encoding ----
 
   void encode(std::size_t i) {
@@ -366,22 +473,35 @@ class Assembler {
 
   void encode_instruction(std::size_t i) {
     const isa::Instruction& in = *plans_[i].instruction;
+    try {
+      const std::uint32_t field = operand_field(i, in);
+      check_sr(i, in, field);
+      emit(i, plans_[i].address, isa::encode(in, field).bits(), fields(i).operation.column);
+    } catch (const SourceError&) {
+      if (sets_sr(in)) sr_.set = true;  // a faulty ENTSR is one fault, not one per data word below it
+      throw;
+    }
+    if (sets_sr(in)) sr_.set = true;
+  }
+
+  std::uint32_t operand_field(std::size_t i, const isa::Instruction& in) const {
     const SplitLine& f = fields(i);
-    std::uint32_t field = 0;
     if (in.operand == isa::Operand::none) {
       if (f.operand.present())
         throw SourceError(at(i, f.operand.column), fmt::format("{} takes no operand", in.mnemonic));
-    } else {
-      if (!f.operand.present())
-        throw SourceError(at(i, f.operation.column),
-                          fmt::format("{} needs {}: {}'{}", in.mnemonic, operand_noun(in.operand),
-                                      in.mnemonic, operand_placeholder(in.operand)));
-      const auto [e, v] = operand(i);
-      field = in.operand == isa::Operand::memory     ? memory_field(v, bank_of(i), machine_, e, at(i, 0))
-              : in.operand == isa::Operand::constant ? constant_field(v, e, at(i, 0))
-                                                     : count_field(v, e, at(i, 0));
+      return 0;
     }
-    emit(i, plans_[i].address, isa::encode(in, field).bits(), f.operation.column);
+    if (!f.operand.present())
+      throw SourceError(at(i, f.operation.column),
+                        fmt::format("{} needs {}: {}'{}", in.mnemonic, operand_noun(in.operand),
+                                    in.mnemonic, operand_placeholder(in.operand)));
+    const auto [e, v] = operand(i);
+    switch (in.operand) {
+      case isa::Operand::memory:
+        return memory_field(v, operand_bank(i, in, v), machine_, e, at(i, 0), operand_bank_reason(in));
+      case isa::Operand::constant: return constant_field(v, e, at(i, 0));
+      default: return count_field(v, e, at(i, 0));
+    }
   }
 
   static std::string_view operand_noun(isa::Operand o) {
@@ -464,6 +584,14 @@ class Assembler {
   int file_instance_ = -1;
   std::optional<std::size_t> pending_routine_;  // a ROUTINE line waiting for its entry word
   std::optional<image::Routine> routine_;       // the routine being placed
+  // What the source has declared about SR at the line pass 2 is encoding.
+  struct SrState {
+    std::optional<unsigned> bank;            // the declared data bank; none: SR off
+    std::optional<std::size_t> declared_at;  // the SRBANK line; none: the SR-off start of a section
+    bool set = true;       // an ENTSR or STRSR that makes the declaration true has come since
+    bool unknown = false;  // after a faulty SRBANK nothing is checked until the next declaration
+  };
+  SrState sr_;
   std::vector<image::Routine> routines_;
   image::Image image_;
 };

@@ -9,7 +9,7 @@
 
 namespace sharp::assembler {
 
-enum class Directive : std::uint8_t { ORG, BANK, EQU, DATA, CON, RES, INCLUDE, ROUTINE };
+enum class Directive : std::uint8_t { ORG, BANK, SRBANK, EQU, DATA, CON, RES, INCLUDE, ROUTINE };
 
 struct DirectiveInfo {
   Directive directive;
@@ -17,9 +17,10 @@ struct DirectiveInfo {
   std::string_view form;  // how it is written, for messages and the documentation
 };
 
-inline constexpr std::array<DirectiveInfo, 8> kDirectives{{
+inline constexpr std::array<DirectiveInfo, 9> kDirectives{{
     {Directive::ORG, "ORG", "ORG'OFFSET"},
     {Directive::BANK, "BANK", "BANK'N"},
+    {Directive::SRBANK, "SRBANK", "SRBANK'N (or SRBANK'P: SR off)"},
     {Directive::EQU, "EQU", "NAME EQU'VALUE"},
     {Directive::DATA, "DATA", "[NAME] DATA'V1,V2,..."},
     {Directive::CON, "CON", "[NAME] CON'V1,V2,..."},
@@ -27,6 +28,9 @@ inline constexpr std::array<DirectiveInfo, 8> kDirectives{{
     {Directive::INCLUDE, "INCLUDE", "INCLUDE'PATH"},
     {Directive::ROUTINE, "ROUTINE", "ROUTINE"},
 }};
+
+// The operand of SRBANK'P: SR off, data instructions address the bank of P.
+inline constexpr std::string_view kSrOff = "P";
 
 constexpr const DirectiveInfo* find_directive(std::string_view name) {
   for (const DirectiveInfo& d : kDirectives)

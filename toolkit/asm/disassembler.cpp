@@ -1,5 +1,7 @@
 #include "asm/disassembler.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "asm/directives.hpp"
@@ -102,10 +104,13 @@ class Disassembler {
 
   void word_line(std::uint32_t address, word::Word w) {
     place(address);
-    if (is_routine_entry(address)) directive_line("", directive(Directive::ROUTINE), "");
+    if (is_routine_entry(address)) {
+      directive_line("", directive(Directive::ROUTINE), "");
+      sr_bank_.reset();
+    }
+    const std::string text = statement(address, w);
     const auto label = labels_.find(address);
-    lines_.push_back({address, w,
-                      source_text(label == labels_.end() ? "" : label->second, statement(address, w), "")});
+    lines_.push_back({address, w, source_text(label == labels_.end() ? "" : label->second, text, "")});
     next_ = address + 1;
     routine_ended_ = false;
     for (const image::Routine& r : image_.routines)
@@ -120,8 +125,10 @@ class Disassembler {
       bank_ = bank;
       directive_line("", directive(Directive::BANK), std::to_string(bank));
       if (offset != 0) directive_line("", directive(Directive::ORG), octal(offset));
+      sr_bank_.reset();
     } else if (address != next_ || (routine_ended_ && !is_routine_entry(address))) {
       directive_line("", directive(Directive::ORG), octal(offset));
+      sr_bank_.reset();
     }
   }
 
@@ -131,15 +138,39 @@ class Disassembler {
     return false;
   }
 
-  std::string statement(std::uint32_t address, word::Word w) const {
+  std::string statement(std::uint32_t address, word::Word w) {
     const auto kind = image_.kinds.find(address);
-    if (kind == image_.kinds.end()) return statement_text(w, address, &image_, machine_);
+    if (kind == image_.kinds.end()) return code_statement(address, w);
     const Directive d = kind->second == image::WordKind::constant ? Directive::CON : Directive::DATA;
     return fmt::format("{}'{}", directive(d), signed_decimal(w));
   }
 
+  // A code word under the SR the disassembly has declared, in address order as the assembler reads
+  // it: an ENTSR or STRSR that changes SR gets an SRBANK line above it, and data operands are named
+  // in the declared bank. A word the assembler's SR rules cannot express (an ENTSR of a bank SRBANK
+  // cannot name, a call or return with SR on) is kept as a numeric word, so its bits survive.
+  std::string code_statement(std::uint32_t address, word::Word w) {
+    const isa::Instruction* in = isa::decode(w);
+    if (!in) return statement_text(w, address, &image_, machine_);
+    if (in->op == isa::Op::ENTSR || in->op == isa::Op::STRSR) {
+      const std::optional<unsigned> selected =
+          in->op == isa::Op::ENTSR ? isa::sr_data_bank(isa::k_field(w)) : std::optional<unsigned>();
+      if (selected && *selected >= std::min(machine_.banks(), std::uint32_t{isa::kSrBanks})) return numeric_word(w);
+      if (selected != sr_bank_)
+        directive_line("", directive(Directive::SRBANK), selected ? std::to_string(*selected) : std::string(kSrOff));
+      sr_bank_ = selected;
+    } else if (sr_bank_ && isa::is_linkage(in->op)) {
+      return numeric_word(w);
+    }
+    const bool in_sr_bank = sr_bank_ && in->bank == isa::Bank::data;
+    const std::uint32_t context =
+        in_sr_bank ? *sr_bank_ * machine_.bank_words + address % machine_.bank_words : address;
+    return statement_text(w, context, &image_, machine_);
+  }
+
   const image::Image& image_;
   const isa::MachineConfig& machine_;
+  std::optional<unsigned> sr_bank_;  // the data bank declared (SRBANK) at the word being printed
   std::map<std::uint32_t, std::string> labels_;
   std::vector<ListingLine> lines_;
   std::optional<std::uint32_t> bank_;

@@ -66,7 +66,7 @@ std::uint32_t function_field(const Value& v, const Expression& e, const SourcePo
 }
 
 std::uint32_t memory_field(const Value& v, std::uint32_t bank, const isa::MachineConfig& machine,
-                           const Expression& e, const SourcePos& where) {
+                           const Expression& e, const SourcePos& where, std::string_view bank_reason) {
   if (v.minus_zero || v.number < 0)
     fail(e, where, fmt::format("the address {} is negative", e.text));
   const auto n = static_cast<std::uint64_t>(v.number);
@@ -78,8 +78,9 @@ std::uint32_t memory_field(const Value& v, std::uint32_t bank, const isa::Machin
   if (n / machine.bank_words != bank)
     fail(e, where,
          fmt::format("the address {} (0{:o}) is in bank {}, outside the window of bank {} "
-                     "(0{:o}-0{:o}) that this word addresses",
-                     e.text, n, n / machine.bank_words, bank, first, first + machine.bank_words - 1));
+                     "(0{:o}-0{:o}) that this word addresses{}",
+                     e.text, n, n / machine.bank_words, bank, first, first + machine.bank_words - 1,
+                     bank_reason.empty() ? std::string() : fmt::format(" ({})", bank_reason)));
   return static_cast<std::uint32_t>(n - first);
 }
 

@@ -3,6 +3,7 @@
 // throws SourceError at the expression's column when the value does not fit.
 
 #include <cstdint>
+#include <string_view>
 
 #include "asm/syntax.hpp"
 #include "isa/machine.hpp"
@@ -20,9 +21,10 @@ std::uint32_t constant_field(const Value& v, const Expression& e, const SourcePo
 std::uint32_t count_field(const Value& v, const Expression& e, const SourcePos& where);
 
 // The 12-bit y of a memory operand: an address (or a number of at least one bank) must lie in the
-// window of `bank`; a plain number below the bank size is an offset in the window.
+// window of `bank`; a plain number below the bank size is an offset in the window. `bank_reason`,
+// when given, says in the message why the word addresses that bank (an SRBANK declaration).
 std::uint32_t memory_field(const Value& v, std::uint32_t bank, const isa::MachineConfig& machine,
-                           const Expression& e, const SourcePos& where);
+                           const Expression& e, const SourcePos& where, std::string_view bank_reason = {});
 
 // The raw 12-bit field of a numeric F'Y word: an address in `bank`'s window, a number 0..07777, or a
 // negative number as a 12-bit ones' complement.

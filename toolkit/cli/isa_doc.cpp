@@ -81,10 +81,11 @@ Table configuration_table() {
        "UNIVAC 1219 values; the 1819A's own timings are unknown", "1219 analogy"},
       {"ADDA +1 quirk", m.adda_plus_one ? "on" : "off",
        "reported for the InfoAge 1219 only (S7); not assumed for the 1819A", "assumption"},
-      {"bank of a data operand", "the bank of P",
+      {"bank of a data operand", "the bank of P (SR off)",
        "the 1219 takes data operands from the bank SR selects when SR enables it, else from the "
-       "bank of P; the assembler assumes SR off and checks every operand against the bank of its "
-       "instruction",
+       "bank of P; the assembler checks a data operand against the bank an SRBANK'N declares (SR "
+       "off, the bank of its instruction, until one does), checks that an ENTSR makes the "
+       "declaration true, and every other operand against the bank of its instruction",
        "1219 analogy"},
   };
   return t;

@@ -133,9 +133,9 @@ class Machine {
   std::uint32_t b_address() const { return icr_ == 0 ? kBRegisterZero : icr_; }
   // The base of the bank SR selects for data (SR bit 3 enables it; bits 2-0 and 4 number the bank).
   std::uint32_t sr_bank_base(unsigned sr) const {
-    return ((sr & 07u) | ((sr & 020u) >> 1)) * config_.bank_words;
+    return isa::sr_bank(sr) * config_.bank_words;
   }
-  static constexpr bool sr_enables(unsigned sr) { return (sr & 010u) != 0; }
+  static constexpr bool sr_enables(unsigned sr) { return isa::sr_enables(sr); }
 
   // ---- running. Each returns why it stopped; after Stop::fault, fault() says what happened.
   Stop step(std::uint64_t n = 1);  // a breakpoint at P does not stop the first instruction

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "asm/assembler.hpp"
+#include "asm/calls.hpp"
 #include "common/common_block.hpp"
 #include "emu/machine.hpp"
 #include "harness/run.hpp"
@@ -27,8 +28,8 @@ json error_pct(double estimate, double measured) {
 
 json per_call(const TimeStats& t) { return {{"mean", t.mean_us()}, {"worst", t.max_us}}; }
 
-// The words one call of the routine can reach: its entry routine's and, through their RJPs, those
-// of the routines it calls (a jump's y is in the bank of the jump).
+// The words one call of the routine can reach: its entry routine's and, through their RJPs and
+// IRJPs (assembler::call_target), those of the routines it calls.
 struct Reached {
   image::WordCounts words;
   std::vector<std::string> routines;
@@ -50,10 +51,9 @@ Reached listed_words(const RoutineSpec& r, const EmulatedProgram& e) {
     out.words.constant += routine.constant_words;
     out.words.data += routine.data_words;
     for (auto w = image.words.lower_bound(routine.entry); w != image.words.end() && w->first <= routine.last; ++w) {
-      const isa::Instruction* in = image.kinds.count(w->first) ? nullptr : isa::decode(w->second);
-      if (!in || in->op != isa::Op::RJP) continue;
-      const std::uint32_t target = w->first / e.machine.bank_words * e.machine.bank_words + isa::y_field(w->second);
-      const image::Routine* callee = image.routine_at(target);
+      const std::optional<std::uint32_t> target = assembler::call_target(image, w->first, e.machine);
+      if (!target) continue;
+      const image::Routine* callee = image.routine_at(*target);
       if (callee && seen.insert(callee).second) todo.push_back(callee);
     }
   }

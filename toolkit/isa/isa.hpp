@@ -222,6 +222,25 @@ constexpr word::Word encode(const Instruction& in, unsigned field) {
   return word::Word::from_bits((unsigned{in.f} << 12) | low);
 }
 
+// SR, the 5-bit data-bank register (docs/isa.md): bit 3 enables it; bits 2-0, with bit 4 as bank bit 3,
+// number the bank the data instructions then address. The emulator and the assembler's SRBANK check
+// both read SR through these.
+inline constexpr unsigned kSrBanks = 16;
+constexpr bool sr_enables(unsigned sr) { return (sr & 010u) != 0; }
+constexpr unsigned sr_bank(unsigned sr) { return (sr & 07u) | ((sr & 020u) >> 1); }
+// The SR value that selects `bank` (< kSrBanks) for data.
+constexpr unsigned sr_selecting(unsigned bank) { return 010u | (bank & 07u) | ((bank & 010u) << 1); }
+// The data bank an SR value selects, or none when SR is off (data in the bank of P).
+constexpr std::optional<unsigned> sr_data_bank(unsigned sr) {
+  return sr_enables(sr) ? std::optional<unsigned>(sr_bank(sr)) : std::nullopt;
+}
+
+// The instructions that enter or leave a routine (the calling convention of docs/assembler.md,
+// "Routines in another bank": SR is off at every call and return).
+constexpr bool is_linkage(Op op) {
+  return op == Op::RJP || op == Op::IRJP || op == Op::IJP || op == Op::IJPEI;
+}
+
 std::string_view basis_name(Basis b);
 std::string_view operand_name(Operand o);
 
