@@ -17,6 +17,7 @@ packages=(
   libtomlplusplus-dev      # scenario files (toolkit/harness)
   clang                    # tests/fuzz: the deck parser's libFuzzer target
   libsqlite3-dev           # the Monte Carlo campaign database (toolkit/montecarlo)
+  openmpi-bin libopenmpi-dev  # MPI campaigns, mpirun -n K sharp montecarlo (toolkit/montecarlo/mpi.cpp)
   chromium-headless-shell  # tests/report: the HTML report is checked in a real browser
 )
 

@@ -208,8 +208,9 @@ TEST_CASE("the statistics' size depends on the layout, not on the number of runs
   CHECK(few.runs() == 3);
   CHECK(more.runs() == 40);
   CHECK(few.cells().size() == more.cells().size());
-  // 2 configurations x 6 variables x 3 points, 3 per-run scalars each, 1 difference set.
-  CHECK(few.cells().size() == 2 * (6 * 3 + 3) + 6 * 3);
+  // 2 configurations x 6 variables x 3 points, 7 per-run scalars each, 1 difference set of the
+  // samples and the touchdown's four.
+  CHECK(few.cells().size() == 2 * (6 * 3 + 7) + 6 * 3 + 4);
   CHECK(few.axis() == mc::PointAxis::time);
 }
 

@@ -61,6 +61,27 @@ TEST_CASE("a bad campaign is an error at its place in the file", "[montecarlo][s
        "distribution is normal, uniform or choice"},
       {"[[montecarlo.dispersion]]\ntarget = \"trim.y_ft\"\nsigma = 1\n[[montecarlo.dispersion]]\ntarget = \"trim.y_ft\"\nsigma = 2\n",
        12, 10, "trim.y_ft is dispersed twice"},
+      // The navaid and sensor error terms, and the noise factors.
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.mls.azimuth.bias_dg\"\nsigma = 0.1\n", 9, 10,
+       "unknown dispersion target 'environment.mls.azimuth.bias_dg'"},
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.mls.nois1\"\nsigma = 1\n", 9, 10,
+       "unknown dispersion target 'environment.mls.nois1'"},
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.mls.dme.white_sigma_ft\"\nsigma = 5\n", 8, 1,
+       "environment.mls.dme.white_sigma_ft = 20 -inf can go below 0; give min >= -20"},
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.tacan.dmeb_ft\"\ndistribution = \"uniform\"\nmin = -150\nmax = 0\n", 8, 1,
+       "environment.tacan.dmeb_ft = 120 -150 can go below 0; give min >= -120"},
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.tacan.bearing.noise_scale\"\nmean = 1\nsigma = 0.2\n", 8, 1,
+       "environment.tacan.bearing.noise_scale is a factor on the noise sigmas and can go below 0"},
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.sensors.p.noise_scale\"\ndistribution = \"choice\"\nvalues = [\"a\"]\n", 8, 1,
+       "takes a normal or uniform distribution"},
+      {"[[montecarlo.dispersion]]\ntarget = \"environment.radar.noise_scale\"\nsigma = 1\nmin = 0\n", 9, 10,
+       "unknown dispersion target 'environment.radar.noise_scale'"},
+      // Transition times.
+      {"transitions = [\"NOSUCH\"]\n", 8, 16, "the STL common block has no cell NOSUCH"},
+      {"transitions = [\"IPMODE\", \"IPMODE\"]\n", 8, 26, "IPMODE is timed twice"},
+      {"transitions = \"IPMODE\"\n", 8, 15, "'transitions' is a non-empty array"},
+      {"transitions = [\"IPMODE=eight\"]\n", 8, 16, "a transition is CELL or CELL=VALUE, VALUE a number"},
+      {"transitions = [\"NOSUCH=1\"]\n", 8, 16, "the STL common block has no cell NOSUCH"},
   };
   for (const Bad& b : cases) {
     const std::string text = std::string(kHead) + b.table;

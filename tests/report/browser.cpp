@@ -2,11 +2,13 @@
 // script error and draws every plot, as its own self-check records in the DOM (docs/reports.md).
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 
 #include <sys/wait.h>
 
+#include "report/campaign.hpp"
 #include "report/report.hpp"
 #include "sample.hpp"
 
@@ -83,4 +85,48 @@ TEST_CASE("the page's self-check reports a script error") {
   const auto check = load(scratch.path("broken.html"), scratch);
   CHECK(check.status.rfind("error: ", 0) == 0);
   CHECK(check.status.find("no_such_function") != std::string::npos);
+}
+
+namespace {
+
+// A campaign page as `sharp montecarlo --html` builds it: two configurations (one name needing
+// escaping), a band with a point no run reached, and touchdowns of both.
+sharp::report::CampaignPage campaign_page(bool touchdowns) {
+  using namespace sharp::report;
+  CampaignPage p;
+  p.title = "SHARP Monte Carlo campaign: <b>&";
+  p.facts = {{"Runs", "3 folded of 3"}};
+  p.configs = {"float", "fix<e>d"};
+  const double nan = std::nan("");
+  p.bands.push_back({"altitude", "ft", "operate time (s)", {10, 30, 50},
+                     {{"float", {500, 300, 100}, {505, 302, 99}, {10, 12, 15}},
+                      {"fix<e>d", {500, 300, nan}, {506, 301, nan}, {11, 12, nan}}}});
+  p.bands.push_back({"airspeed", "kt", "operate time (s)", {10, 30, 50},
+                     {{"float", {72, 72, 72}, {72.1, 72.4, 71.8}, {0.5, 0.6, 0.7}}, {"fix<e>d", {72, 72, 72}, {72, 72, 72}, {0, 0, 0}}}});
+  p.bands.push_back({"time", "s", "x (ft)", {100}, {{"float", {nan}, {nan}, {nan}}}});  // nothing to draw
+  if (touchdowns) p.touchdowns = {{0, 0, 10.5, -3}, {1, 0, 12, -2.5}, {0, 1, -40, 4}, {1, 1, -38, 4.2}};
+  p.touchdown_note = "the first runs";
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("the campaign page loads in Chromium and draws its bands and touchdown scatter") {
+  for (const bool touchdowns : {true, false}) {
+    const Scratch scratch("browser-campaign");
+    std::ofstream(scratch.path("campaign.html"), std::ios::binary) << sharp::report::campaign_html(campaign_page(touchdowns));
+    const auto check = load(scratch.path("campaign.html"), scratch);
+    CHECK(check.status == "ok");
+    // Two bands that have values, and the scatter when a run touched down.
+    CHECK(check.plots == (touchdowns ? "3" : "2"));
+  }
+}
+
+TEST_CASE("the campaign page escapes names and says when nothing touched down") {
+  const std::string page = sharp::report::campaign_html(campaign_page(false));
+  CHECK(page.find("fix<e>d") == std::string::npos);
+  CHECK(page.find("fix&lt;e&gt;d") != std::string::npos);
+  CHECK(page.find("<b>&") == std::string::npos);
+  CHECK(page.find("no run touched down") != std::string::npos);
+  CHECK(page.find("no run reached a point") != std::string::npos);
 }

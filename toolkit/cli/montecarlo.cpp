@@ -1,12 +1,13 @@
 // `sharp montecarlo SCENARIO` and `sharp merge DB...`: Monte Carlo campaigns of the scenario's
-// configurations on the dispersions of its [montecarlo] table, their database, shards and merge
-// (docs/montecarlo.md).
+// configurations on the dispersions of its [montecarlo] table (or of a job deck's LOOP, STAT and
+// DISP cards), their database, shards and merge (docs/montecarlo.md).
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,11 @@
 
 #include "avionics-fixed/program.hpp"
 #include "cli/commands.hpp"
+#include "deck/campaign.hpp"
+#include "deck/deck.hpp"
 #include "montecarlo/campaign.hpp"
 #include "montecarlo/database.hpp"
+#include "montecarlo/mpi.hpp"
 #include "montecarlo/results.hpp"
 #include "support/error.hpp"
 
@@ -26,7 +30,7 @@ namespace {
 namespace mc = montecarlo;
 
 struct Outputs {
-  std::string csv, json;
+  std::string csv, json, html;
 };
 
 struct MonteCarloOptions {
@@ -87,6 +91,7 @@ void write_outputs(const Outputs& o, const mc::Campaign& c, const mc::Statistics
   };
   if (!o.csv.empty()) write(o.csv, mc::statistics_csv(s));
   if (!o.json.empty()) write(o.json, mc::statistics_json(c, s).dump(1) + "\n");
+  if (!o.html.empty()) write(o.html, mc::statistics_html(c, s));
 }
 
 // The run alone: its seed, draws and values, exactly as the campaign flew it.
@@ -107,34 +112,55 @@ void replay(const mc::Campaign& c, std::uint64_t run) {
     }
     std::cout << fmt::format("  overflows {}, worst frame {} us, flown {} s\n", r.values[layout.scalar(k, 0)],
                              r.values[layout.scalar(k, 1)], r.values[layout.scalar(k, 2)]);
+    std::cout << fmt::format("  touchdown x {} ft, y {} ft, sink rate {} ft/s{}\n", r.values[layout.scalar(k, mc::kTouchdownX)],
+                             r.values[layout.scalar(k, mc::kTouchdownY)], r.values[layout.scalar(k, mc::kSinkRate)],
+                             r.values[layout.scalar(k, mc::kTouchdownAtStop)] == 1 ? " (at the stop height)" : "");
+    for (std::size_t t = 0; t < layout.transitions; ++t)
+      std::cout << fmt::format("  {} at {} s\n", mc::transition_quantity(c.spec.transitions[t]),
+                               r.values[layout.scalar(k, mc::kFirstTransition + t)]);
   }
 }
 
-void run_montecarlo(const MonteCarloOptions& o) {
-  mc::Campaign c = mc::load_campaign(o.scenario, stoland::program());
+// A scenario file, or a job deck with the Monte Carlo option (LOOP: docs/decks.md).
+mc::Campaign load_campaign(const std::string& file, bool notes) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  if (!(in && text << in.rdbuf())) throw Error("cannot read the scenario " + file);
+  if (!deck::looks_like_deck(text.str())) return mc::parse_campaign(text.str(), file, stoland::program());
+  const deck::Conversion conversion = deck::to_scenario(deck::parse_deck(text.str(), file), stoland::program());
+  for (const std::string& n : notes ? conversion.notes : std::vector<std::string>{}) std::cerr << "sharp: note: " << n << '\n';
+  return deck::to_campaign(conversion, stoland::program());
+}
+
+// Under mpirun every rank comes here; rank 0 alone keeps the database and prints and writes the results.
+void run_montecarlo(const MonteCarloOptions& o, const mc::mpi::Job& job) {
+  mc::Campaign c = load_campaign(o.scenario, job.rank() == 0);
   if (o.runs) c.spec.runs = *o.runs;
   if (o.seed) c.spec.seed = *o.seed;
-  if (o.replay) return replay(c, *o.replay);
+  if (o.replay) return job.rank() == 0 ? replay(c, *o.replay) : void();
+  if (job.distributed() && !o.shard.empty()) throw Error("--shard and mpirun are two ways of splitting a campaign: give one");
   mc::CampaignOptions options;
   options.threads = o.threads;
   if (!o.shard.empty()) options.shard = parse_shard(o.shard);
   options.stop_after = o.max_runs;
   std::unique_ptr<mc::Database> db;
-  if (!o.db.empty()) {
+  if (!o.db.empty() && job.rank() == 0) {
     if (std::filesystem::exists(o.db) && !o.resume)
       throw Error(fmt::format("{} exists: --resume continues its campaign, or give a new --db", o.db));
     db = std::make_unique<mc::Database>(o.db, c, mc::fly_nominal(c));
     options.db = db.get();
-  } else if (o.resume) {
+  } else if (o.resume && o.db.empty()) {
     throw Error("--resume needs --db FILE, the campaign's database");
   }
   Progress progress(o.quiet);
   options.progress = [&](std::uint64_t done, std::uint64_t total) { progress(done, total); };
-  const mc::Outcome out = mc::run_campaign(c, options);
-  std::cout << fmt::format("campaign {} of {}: seed {}, runs {}..{}{}, {} flown here\n", c.scenario.name,
+  const std::optional<mc::Outcome> outcome = mc::mpi::run_campaign(job, c, options);
+  if (!outcome) return;
+  const mc::Outcome& out = *outcome;
+  std::cout << fmt::format("campaign {} of {}: seed {}, runs {}..{}{}, {} flown here{}\n", c.scenario.name,
                            c.scenario.file.string(), c.spec.seed, options.shard.first(c.spec.runs),
                            options.shard.last(c.spec.runs), options.shard.count > 1 ? fmt::format(" (shard {})", o.shard) : "",
-                           out.flown);
+                           out.flown, job.distributed() ? fmt::format(" by {} MPI ranks", job.size()) : "");
   if (!out.complete)
     std::cout << fmt::format("stopped after {} runs: sharp montecarlo {} --db {} --resume completes it\n", out.flown,
                              o.scenario, o.db);
@@ -154,6 +180,7 @@ void run_merge(const std::vector<std::string>& files, const Outputs& outputs) {
 void add_outputs(CLI::App* cmd, Outputs& o) {
   cmd->add_option("--csv", o.csv, "write the statistics as CSV");
   cmd->add_option("--json", o.json, "write the campaign and its statistics as JSON");
+  cmd->add_option("--html", o.html, "write one HTML page: mean +- sigma bands along the points, the touchdown scatter");
 }
 
 }  // namespace
@@ -172,7 +199,15 @@ void add_montecarlo_commands(CLI::App& app) {
   cmd->add_option("--max-runs", o->max_runs, "fly at most this many runs now (a time-boxed batch; --resume goes on)");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   add_outputs(cmd, o->outputs);
-  cmd->callback([o] { run_montecarlo(*o); });
+  cmd->callback([o] {
+    const mc::mpi::Job job;
+    try {
+      run_montecarlo(*o, job);
+    } catch (const std::exception& e) {
+      if (!job.distributed()) throw;
+      job.abort(e.what());  // every rank ends, not only this one
+    }
+  });
 
   auto files = std::make_shared<std::vector<std::string>>();
   auto outputs = std::make_shared<Outputs>();

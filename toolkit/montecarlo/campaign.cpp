@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "harness/cells.hpp"
 #include "harness/run.hpp"
 #include "montecarlo/database.hpp"
 #include "support/error.hpp"
@@ -75,6 +76,40 @@ double at_x(const harness::ConfigRun& run, const History& h, double x) {
   return kMissing;
 }
 
+// The first operate time the cell's value differs from its value in the first operate frame, or
+// equals `value` if given; NaN if it never does.
+double transition_time(const harness::RunResult& result, const harness::ConfigRun& run, int cell,
+                       std::optional<double> value) {
+  const auto column = static_cast<std::size_t>(
+      std::find(result.cells.begin(), result.cells.end(), cell) - result.cells.begin());
+  const std::size_t columns = result.cells.size();
+  if (column == columns) throw Error(fmt::format("the run does not record cell {}", cell));  // parse_spec checks it
+  for (std::size_t k = value ? 0 : 1; k < run.frames; ++k)
+    if (value ? run.at(k, column, columns) == *value : run.at(k, column, columns) != run.at(0, column, columns))
+      return static_cast<double>(k) * aircraft::kCycleSeconds;
+  return kMissing;
+}
+
+void measure_run_scalars(const Campaign& c, const harness::RunResult& result, std::size_t config,
+                         std::vector<double>& values) {
+  const Layout layout(c);
+  const harness::ConfigRun& run = result.configs[config];
+  values[layout.scalar(config, 0)] = static_cast<double>(run.avionics->overflow_count());
+  if (run.avionics->frame_time_measured()) values[layout.scalar(config, 1)] = run.avionics->frame_time().max_us;
+  values[layout.scalar(config, 2)] = static_cast<double>(run.frames) * aircraft::kCycleSeconds;
+  if (run.touchdown.occurred) {
+    values[layout.scalar(config, kTouchdownX)] = run.touchdown.x_ft;
+    values[layout.scalar(config, kTouchdownY)] = run.touchdown.y_ft;
+    values[layout.scalar(config, kSinkRate)] = run.touchdown.sink_rate_fps;
+    values[layout.scalar(config, kTouchdownAtStop)] = run.touchdown_at_stop ? 1.0 : 0.0;
+  }
+  for (std::size_t t = 0; t < layout.transitions; ++t) {
+    const Transition tr = parse_transition(c.spec.transitions[t]);
+    const int cell = *harness::find_cell(*c.program->block, tr.cell);
+    values[layout.scalar(config, kFirstTransition + t)] = transition_time(result, run, cell, tr.value);
+  }
+}
+
 std::vector<double> measure(const Campaign& c, const harness::Scenario& s, std::string& stop) {
   const harness::RunResult result = harness::run(*c.program, s);
   const Layout layout(c);
@@ -88,22 +123,25 @@ std::vector<double> measure(const Campaign& c, const harness::Scenario& s, std::
         const double at = c.spec.points[p];
         values[layout.sample(i, v, p)] = c.spec.axis == PointAxis::time ? at_time(run, h, at) : at_x(run, h, at);
       }
-    values[layout.scalar(i, 0)] = static_cast<double>(run.avionics->overflow_count());
-    if (run.avionics->frame_time_measured()) values[layout.scalar(i, 1)] = run.avionics->frame_time().max_us;
-    values[layout.scalar(i, 2)] = static_cast<double>(run.frames) * aircraft::kCycleSeconds;
+    measure_run_scalars(c, result, i, values);
   }
   stop = result.configs.front().stop;
   return values;
 }
 
-constexpr std::array<std::pair<std::string_view, std::string_view>, Layout::kScalars> kScalarNames{{
-    {"overflows", ""}, {"worst_frame_us", "us"}, {"flown_s", "s"}}};
-
 }  // namespace
 
+std::string transition_quantity(const std::string& cell) { return "transition." + cell; }
+
 Campaign parse_campaign(std::string text, const std::filesystem::path& file, const harness::Program& program) {
+  harness::Scenario scenario = harness::parse_scenario(text, file);
+  return make_campaign(std::move(text), file, std::move(scenario), program);
+}
+
+Campaign make_campaign(std::string text, const std::filesystem::path& file, harness::Scenario scenario,
+                       const harness::Program& program) {
   Campaign c;
-  c.scenario = harness::parse_scenario(text, file);
+  c.scenario = std::move(scenario);
   // Paired runs: each configuration flies its own aircraft through the same dispersions and seeds.
   c.scenario.mode = harness::CompareMode::independent;
   c.scenario.flying.clear();
@@ -122,7 +160,10 @@ Campaign load_campaign(const std::filesystem::path& file, const harness::Program
 }
 
 Layout::Layout(const Campaign& c)
-    : configs(c.scenario.configs.size()), variables(c.spec.variables.size()), points(c.spec.points.size()) {}
+    : configs(c.scenario.configs.size()),
+      variables(c.spec.variables.size()),
+      points(c.spec.points.size()),
+      transitions(c.spec.transitions.size()) {}
 
 RunRecord fly(const Campaign& c, std::uint64_t run) {
   RunRecord r;
@@ -163,11 +204,19 @@ Statistics::Statistics(const Campaign& c, std::vector<double> nominal)
     for (std::size_t v : c.spec.variables)
       for (double t : c.spec.points) add(config, kVariables[v].name, kVariables[v].unit, t, difference);
   };
+  // The touchdown and the transitions are compared across configurations too: does a form move them?
+  const auto add_scalars = [&](const std::string& config, std::size_t from, bool difference) {
+    for (std::size_t k = from; k < Layout::kScalars; ++k) add(config, kRunScalars[k].name, kRunScalars[k].unit, std::nullopt, difference);
+    for (const std::string& cell : c.spec.transitions) add(config, transition_quantity(cell), "s", std::nullopt, difference);
+  };
   for (const harness::Configuration& config : configs) {
     add_samples(config.name, false);
-    for (const auto& [name, unit] : kScalarNames) add(config.name, name, unit, std::nullopt, false);
+    add_scalars(config.name, 0, false);
   }
-  for (std::size_t i = 1; i < configs.size(); ++i) add_samples(configs[i].name + "-" + configs[0].name, true);
+  for (std::size_t i = 1; i < configs.size(); ++i) {
+    add_samples(configs[i].name + "-" + configs[0].name, true);
+    add_scalars(configs[i].name + "-" + configs[0].name, kTouchdownX, true);
+  }
 }
 
 void Statistics::sample(std::size_t cell, double value) {
@@ -178,6 +227,10 @@ void Statistics::sample(std::size_t cell, double value) {
 
 void Statistics::add(const RunRecord& r) {
   if (r.values.size() != layout_.size()) throw Error(fmt::format("run {} does not match the campaign's layout", r.run));
+  if (runs_ < kTouchdownSample)
+    for (std::size_t i = 0; i < layout_.configs; ++i)
+      if (const double x = r.values[layout_.scalar(i, kTouchdownX)]; !std::isnan(x))
+        touchdowns_.push_back({i, r.run, x, r.values[layout_.scalar(i, kTouchdownY)]});
   const std::size_t samples = layout_.variables * layout_.points;
   std::size_t cell = 0;
   for (std::size_t i = 0; i < layout_.configs; ++i) {
@@ -185,10 +238,13 @@ void Statistics::add(const RunRecord& r) {
       const std::size_t at = i * layout_.per_config() + j;
       sample(cell++, r.values[at] - nominal_[at]);
     }
-    for (std::size_t s = 0; s < Layout::kScalars; ++s) sample(cell++, r.values[layout_.scalar(i, s)]);
+    for (std::size_t s = 0; s < layout_.scalars(); ++s) sample(cell++, r.values[layout_.scalar(i, s)]);
   }
-  for (std::size_t i = 1; i < layout_.configs; ++i)
+  for (std::size_t i = 1; i < layout_.configs; ++i) {
     for (std::size_t j = 0; j < samples; ++j) sample(cell++, r.values[i * layout_.per_config() + j] - r.values[j]);
+    for (std::size_t s = kTouchdownX; s < layout_.scalars(); ++s)
+      sample(cell++, r.values[layout_.scalar(i, s)] - r.values[layout_.scalar(0, s)]);
+  }
   if (++runs_ % kBlock != 0) return;
   for (Cell& c : cells_) {
     c.total.merge(c.block);
@@ -260,13 +316,34 @@ class Pool {
   std::vector<std::thread> workers_;
 };
 
+unsigned worker_count(unsigned threads) { return threads ? threads : std::max(1u, std::thread::hardware_concurrency()); }
+
 }  // namespace
+
+void fly_runs(const Campaign& c, unsigned threads, std::uint64_t first, std::uint64_t last,
+              const std::function<bool(std::uint64_t)>& wanted, const std::function<bool(RunRecord&&)>& done) {
+  const std::uint64_t window = 4ull * worker_count(threads);
+  Pool pool(c, worker_count(threads));
+  std::uint64_t queued = 0;
+  for (std::uint64_t next = first;;) {
+    for (; next < last && queued < window; ++next)
+      if (wanted(next)) {
+        pool.submit(next);
+        ++queued;
+      }
+    if (queued == 0) return;
+    for (RunRecord& r : pool.wait()) {
+      --queued;
+      if (!done(std::move(r))) return;  // the runs still flying are dropped, as a kill would
+    }
+  }
+}
 
 Outcome run_campaign(const Campaign& c, const CampaignOptions& o) {
   if (o.shard.count == 0 || o.shard.index >= o.shard.count) throw Error("a shard is i/N with 0 <= i < N");
   const std::uint64_t first = o.shard.first(c.spec.runs), last = o.shard.last(c.spec.runs);
   Outcome out{Statistics(c, o.db ? o.db->nominal() : fly_nominal(c)), 0, false};
-  const unsigned threads = o.threads ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = worker_count(o.threads);
   // Runs are folded in index order; at most `window` of them are in flight or waiting for their
   // turn, so memory does not grow with the number of runs.
   const std::uint64_t window = 4ull * threads;

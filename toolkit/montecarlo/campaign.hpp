@@ -3,11 +3,13 @@
 // dispersed conditions, every run a function of (campaign seed, run index) alone, and the statistics
 // of each variable at each point folded in run order, so that they are the same bits whatever the
 // thread count, the shards, or the interruptions.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "harness/routine.hpp"
@@ -28,15 +30,21 @@ struct Campaign {
 // Reads the scenario and its [montecarlo] table; `seed` and `runs` override the file's.
 Campaign load_campaign(const std::filesystem::path& file, const harness::Program& program);
 Campaign parse_campaign(std::string text, const std::filesystem::path& file, const harness::Program& program);
+// A campaign of a scenario already read (a job deck's: deck/campaign.hpp) whose file text, with its
+// [montecarlo] table, is `text`.
+Campaign make_campaign(std::string text, const std::filesystem::path& file, harness::Scenario scenario,
+                       const harness::Program& program);
 
 // One run's values: per configuration, each variable at each point (NaN where the run ended before
-// it), then the run's overflow count, its worst frame time (NaN unless an 1819A form ran) and the
-// operate time it flew.
+// it), then the per-run scalars of kRunScalars (the worst frame time is NaN unless an 1819A form ran;
+// the touchdown's NaN when the run ended in the air), then the time of each of the spec's
+// transitions (NaN if the cell never changed).
 struct Layout {
-  std::size_t configs = 0, variables = 0, points = 0;
-  static constexpr std::size_t kScalars = 3;
+  std::size_t configs = 0, variables = 0, points = 0, transitions = 0;
+  static constexpr std::size_t kScalars = 7;
   explicit Layout(const Campaign& c);
-  std::size_t per_config() const { return variables * points + kScalars; }
+  std::size_t scalars() const { return kScalars + transitions; }
+  std::size_t per_config() const { return variables * points + scalars(); }
   std::size_t size() const { return configs * per_config(); }
   std::size_t sample(std::size_t config, std::size_t variable, std::size_t point) const {
     return config * per_config() + variable * points + point;
@@ -45,6 +53,24 @@ struct Layout {
     return config * per_config() + variables * points + which;
   }
 };
+
+struct RunScalar {
+  std::string_view name, unit;
+};
+inline constexpr std::array<RunScalar, Layout::kScalars> kRunScalars{{{"overflows", ""},
+                                                                      {"worst_frame_us", "us"},
+                                                                      {"flown_s", "s"},
+                                                                      {"touchdown_x", "ft"},
+                                                                      {"touchdown_y", "ft"},
+                                                                      {"sink_rate", "ft/s"},
+                                                                      {"touchdown_at_stop", ""}}};
+// Where the touchdown's are among them, and the first transition (Layout::scalar's `which`).
+// touchdown_at_stop is 1 when the run's touchdown is its stop at the stop height, before the main
+// wheels touched (harness::ConfigRun::touchdown), 0 for a wheel contact: its mean is the fraction.
+inline constexpr std::size_t kTouchdownX = 3, kTouchdownY = 4, kSinkRate = 5, kTouchdownAtStop = 6,
+                             kFirstTransition = Layout::kScalars;
+// "transition.IGSENG": the quantity of a transition time.
+std::string transition_quantity(const std::string& cell);
 
 struct RunRecord {
   std::uint64_t run = 0;
@@ -76,11 +102,21 @@ struct Cell {
   Streaming total, block;  // the finished blocks, and the block in progress
 };
 
+// Where one run's configuration touched down (the HTML report's scatter).
+struct TouchdownSample {
+  std::size_t config = 0;
+  std::uint64_t run = 0;
+  double x_ft = 0, y_ft = 0;
+};
+
 // The fold of run records, in run order, into the campaign's statistics. Its size depends on the
 // layout only, never on the number of runs.
 class Statistics {
  public:
   static constexpr std::uint64_t kBlock = 16;  // runs per exact block
+  // The touchdowns of the first this many runs folded are kept for the scatter: a bounded sample.
+  static constexpr std::uint64_t kTouchdownSample = 2000;
+  const std::vector<TouchdownSample>& touchdowns() const { return touchdowns_; }
   Statistics(const Campaign& c, std::vector<double> nominal);
   void add(const RunRecord& r);
   std::uint64_t runs() const { return runs_; }
@@ -93,6 +129,7 @@ class Statistics {
   Layout layout_;
   std::vector<double> nominal_;
   std::vector<Cell> cells_;
+  std::vector<TouchdownSample> touchdowns_;
   PointAxis axis_;
   std::uint64_t runs_ = 0;
 };
@@ -120,5 +157,12 @@ struct Outcome {
 };
 
 Outcome run_campaign(const Campaign& c, const CampaignOptions& options);
+
+// Flies the runs of [first, last) that `wanted` accepts on `threads` worker threads (0: every core),
+// and hands each record to `done` on the calling thread, in the order they finish; stops flying when
+// `done` returns false. At most 4 x threads runs are queued at a time. (A rank's part of an MPI
+// campaign, montecarlo/mpi.cpp.)
+void fly_runs(const Campaign& c, unsigned threads, std::uint64_t first, std::uint64_t last,
+              const std::function<bool(std::uint64_t)>& wanted, const std::function<bool(RunRecord&&)>& done);
 
 }  // namespace sharp::montecarlo

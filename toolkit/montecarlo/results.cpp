@@ -1,11 +1,13 @@
 #include "montecarlo/results.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "montecarlo/database.hpp"
+#include "report/campaign.hpp"
 #include "support/error.hpp"
 
 namespace sharp::montecarlo {
@@ -70,6 +72,7 @@ nlohmann::json statistics_json(const Campaign& c, const Statistics& s) {
   nlohmann::json dispersions = nlohmann::json::array();
   for (const Dispersion& d : c.spec.dispersions) dispersions.push_back(d.target);
   doc["dispersions"] = dispersions;
+  doc["transitions"] = c.spec.transitions;
   nlohmann::json cells = nlohmann::json::array();
   for (const Cell& cell : s.cells()) {
     const Streaming e = cell.exact();
@@ -82,6 +85,78 @@ nlohmann::json statistics_json(const Campaign& c, const Statistics& s) {
   }
   doc["statistics"] = cells;
   return doc;
+}
+
+namespace {
+
+report::Table html_statistics(const Statistics& s) {
+  report::Table t({{"configuration"}, {"quantity"}, {"point", true}, {"n", true}, {"STAT mean", true},
+                   {"STAT sigma", true}, {"exact mean", true}, {"exact sigma", true}, {"min", true}, {"max", true}});
+  for (const Cell& c : s.cells()) {
+    const Streaming e = c.exact();
+    const std::string name = c.unit.empty() ? c.quantity : fmt::format("{} ({})", c.quantity, c.unit);
+    if (e.count() == 0) {
+      t.add({c.config, name, point_text(c, s.axis()), "0", "-", "-", "-", "-", "-", "-"});
+      continue;
+    }
+    const auto g = [](double v) { return fmt::format("{:.5g}", v); };
+    t.add({c.config, name, point_text(c, s.axis()), fmt::format("{}", e.count()), g(c.report.mean()),
+           g(std::sqrt(c.report.variance())), g(e.mean()), g(std::sqrt(e.variance())), g(e.min()), g(e.max())});
+  }
+  return t;
+}
+
+// Each variable's band per configuration: the nominal value plus the error's mean, and its sigma.
+std::vector<report::BandChart> bands(const Campaign& c, const Statistics& s) {
+  const Layout layout(c);
+  std::vector<report::BandChart> out;
+  for (std::size_t v = 0; v < layout.variables; ++v) {
+    const Variable& var = kVariables[c.spec.variables[v]];
+    report::BandChart chart{std::string(var.name), std::string(var.unit),
+                            c.spec.axis == PointAxis::time ? "operate time (s)" : "x along the runway (ft)", c.spec.points, {}};
+    for (std::size_t i = 0; i < layout.configs; ++i) {
+      report::Band b{c.scenario.configs[i].name, {}, {}, {}};
+      for (std::size_t p = 0; p < layout.points; ++p) {
+        // The configurations' cells are laid out as their run values are (Statistics' constructor).
+        const std::size_t at = layout.sample(i, v, p);
+        const Streaming e = s.cells()[at].exact();
+        const double nominal = s.nominal()[at];
+        b.nominal.push_back(nominal);
+        b.mean.push_back(e.count() ? nominal + e.mean() : std::nan(""));
+        b.sigma.push_back(e.count() ? std::sqrt(e.variance()) : std::nan(""));
+      }
+      chart.bands.push_back(std::move(b));
+    }
+    out.push_back(std::move(chart));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string statistics_html(const Campaign& c, const Statistics& s) {
+  report::CampaignPage p;
+  p.title = fmt::format("SHARP Monte Carlo campaign: {}", c.scenario.name);
+  std::string dispersed, configs;
+  for (const Dispersion& d : c.spec.dispersions) dispersed += (dispersed.empty() ? "" : ", ") + d.target;
+  for (const harness::Configuration& k : c.scenario.configs) {
+    configs += (configs.empty() ? "" : ", ") + k.name;
+    p.configs.push_back(k.name);
+  }
+  p.facts = {{"Scenario", c.scenario.file.string()},
+             {"Seed", fmt::format("{}", c.spec.seed)},
+             {"Runs", fmt::format("{} folded of {}", s.runs(), c.spec.runs)},
+             {"Configurations", configs},
+             {"Points", c.spec.axis == PointAxis::time ? "operate times (s)" : "positions along x (ft)"},
+             {"Dispersions", dispersed.empty() ? "none" : dispersed}};
+  p.statistics = html_statistics(s);
+  p.bands = bands(c, s);
+  for (const TouchdownSample& t : s.touchdowns()) p.touchdowns.push_back({t.config, t.run, t.x_ft, t.y_ft});
+  p.touchdown_note = fmt::format(
+      "Where each configuration touched down (the main wheels' first contact, or the stop at the stop height "
+      "before one): {} touchdowns of the first {} runs (the page keeps at most {} runs').",
+      p.touchdowns.size(), std::min(s.runs(), Statistics::kTouchdownSample), Statistics::kTouchdownSample);
+  return report::campaign_html(p);
 }
 
 Merged merge(const std::vector<std::filesystem::path>& shards, const harness::Program& program) {

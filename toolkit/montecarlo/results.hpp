@@ -14,6 +14,9 @@ namespace sharp::montecarlo {
 std::string statistics_table(const Statistics& s);
 std::string statistics_csv(const Statistics& s);
 nlohmann::json statistics_json(const Campaign& c, const Statistics& s);
+// One self-contained page (docs/montecarlo.md, "HTML report"): the mean +- sigma band of each
+// variable along the points per configuration, the touchdown scatter and the statistics.
+std::string statistics_html(const Campaign& c, const Statistics& s);
 
 // The statistics of every run of the shards' campaign, folded in run order: the same bits as one
 // serial campaign. sharp::Error if the shards hold different campaigns or miss a run.

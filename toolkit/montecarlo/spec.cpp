@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 
 #include <fmt/format.h>
@@ -32,6 +33,24 @@ const std::array<NumericTarget, 7> kNumericTargets{{
     {"environment.wind_kt", [](Scenario& s) -> double& { return s.environment.wind_kt; }, 0.0},
 }};
 constexpr std::string_view kTurbulence = "environment.turbulence";
+// environment.mls.azimuth.bias_deg and the other numeric terms of the navaid and sensor errors
+// (harness/navaid_errors.hpp), and environment.CHANNEL.noise_scale, a factor on a channel's noise.
+constexpr std::string_view kEnvironmentPrefix = "environment.";
+constexpr std::string_view kNoiseScale = ".noise_scale";
+
+const harness::ErrorTerm* error_term(std::string_view target) {
+  if (!target.starts_with(kEnvironmentPrefix)) return nullptr;
+  const harness::ErrorTerm* t = harness::find_error_term(target.substr(kEnvironmentPrefix.size()));
+  return t && !t->is_switch ? t : nullptr;
+}
+
+// The channel whose noise the target scales, or empty.
+std::string noise_channel(std::string_view target) {
+  if (!target.starts_with(kEnvironmentPrefix) || !target.ends_with(kNoiseScale)) return "";
+  const std::string channel(target.substr(kEnvironmentPrefix.size(), target.size() - kEnvironmentPrefix.size() - kNoiseScale.size()));
+  const auto& all = harness::noise_channels();
+  return std::find(all.begin(), all.end(), channel) == all.end() ? "" : channel;
+}
 constexpr std::string_view kCellPrefix = "stl.";
 constexpr std::array<std::string_view, 4> kTurbulenceValues{"none", "light", "moderate", "severe"};
 
@@ -44,7 +63,9 @@ const NumericTarget* numeric_target(std::string_view name) {
 std::string known_targets() {
   std::string list;
   for (const NumericTarget& t : kNumericTargets) list += std::string(t.name) + ", ";
-  return list + std::string(kTurbulence) + ", stl.CELL";
+  return list + std::string(kTurbulence) +
+         ", stl.CELL, environment.TERM (a numeric term of the navaid and sensor errors, e.g. "
+         "environment.mls.azimuth.bias_deg), environment.CHANNEL.noise_scale (e.g. environment.tacan.bearing.noise_scale)";
 }
 
 class Reader {
@@ -151,6 +172,19 @@ void check_target(const Reader& r, const toml::table& t, const toml::node& item,
     if (!harness::find_cell(*program.block, cell)) r.fail(at, fmt::format("the STL common block has no cell {}", cell));
     return;
   }
+  if (const harness::ErrorTerm* term = error_term(d.target)) {
+    const double base = harness::term_value(scenario.environment.errors, *term);
+    if (base + d.min < term->floor)
+      r.fail(item, fmt::format("impossible bounds: {} = {} {:+} can go below {}; give min >= {}", d.target, base, d.min,
+                               term->floor, term->floor - base));
+    return;
+  }
+  if (!noise_channel(d.target).empty()) {
+    if (d.min < 0)
+      r.fail(item, fmt::format("impossible bounds: {} is a factor on the noise sigmas and can go below 0; give min >= 0",
+                               d.target));
+    return;
+  }
   const NumericTarget* target = numeric_target(d.target);
   if (!target) r.fail(at, fmt::format("unknown dispersion target '{}' (known: {})", d.target, known_targets()));
   Scenario copy = scenario;
@@ -190,6 +224,25 @@ std::vector<std::size_t> read_variables(const Reader& r, const toml::node& node)
       r.fail(v, fmt::format("unknown variable '{}' (known: {})", name, list));
     }
     out.push_back(static_cast<std::size_t>(it - kVariables.begin()));
+  }
+  return out;
+}
+
+// The cells must be recorded by the run (read or written by a routine), to be timed frame by frame.
+std::vector<std::string> read_transitions(const Reader& r, const toml::node& node, const harness::Program& program) {
+  std::vector<std::string> out;
+  const std::vector<int> recorded = program.cells();
+  for (const toml::node& v : r.array(node, "transitions")) {
+    std::string name = r.string(v, "a transition");
+    const Transition t = parse_transition(name);
+    if (t.value && !std::isfinite(*t.value))
+      r.fail(v, fmt::format("a transition is CELL or CELL=VALUE, VALUE a number, not '{}'", name));
+    const auto cell = harness::find_cell(*program.block, t.cell);
+    if (!cell) r.fail(v, fmt::format("the STL common block has no cell {}", t.cell));
+    if (std::find(recorded.begin(), recorded.end(), *cell) == recorded.end())
+      r.fail(v, fmt::format("no routine reads or writes {}: a run does not record it", t.cell));
+    if (std::find(out.begin(), out.end(), name) != out.end()) r.fail(v, fmt::format("{} is timed twice", name));
+    out.push_back(std::move(name));
   }
   return out;
 }
@@ -243,7 +296,7 @@ Spec parse_spec(std::string_view text, const std::filesystem::path& file, const 
   if (!node) return spec;
   const toml::table* t = node->as_table();
   if (!t) r.fail(*node, "'montecarlo' must be a table");
-  r.keys(*t, {"runs", "seed", "points_s", "points_x_ft", "variables", "dispersion"}, "[montecarlo]");
+  r.keys(*t, {"runs", "seed", "points_s", "points_x_ft", "variables", "dispersion", "transitions"}, "[montecarlo]");
   if (const toml::node* n = t->get("runs")) spec.runs = r.integer(*n, "runs", 1);
   if (const toml::node* n = t->get("seed")) spec.seed = r.integer(*n, "seed", 0);
   const toml::node* times = t->get("points_s");
@@ -256,7 +309,18 @@ Spec parse_spec(std::string_view text, const std::filesystem::path& file, const 
   }
   if (const toml::node* n = t->get("variables")) spec.variables = read_variables(r, *n);
   if (const toml::node* n = t->get("dispersion")) spec.dispersions = read_dispersions(r, *n, scenario, program);
+  if (const toml::node* n = t->get("transitions")) spec.transitions = read_transitions(r, *n, program);
   return spec;
+}
+
+Transition parse_transition(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos) return {text, std::nullopt};
+  const std::string value = text.substr(eq + 1);
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  const bool number = !value.empty() && end == value.c_str() + value.size();
+  return {text.substr(0, eq), number ? v : std::numeric_limits<double>::quiet_NaN()};
 }
 
 std::vector<double> draw(const Spec& spec, random::Seed run_seed) {
@@ -294,6 +358,11 @@ void apply(const Spec& spec, const std::vector<double>& drawn, const harness::Pr
       for (const harness::CellValue& c : scenario.cells)
         if (c.cell == cell) base = c.value;
       scenario.cells.push_back({cell, base + drawn[i], d.pos});
+    } else if (const harness::ErrorTerm* term = error_term(d.target)) {
+      harness::NavaidErrors& e = scenario.environment.errors;
+      e.terms[term->path] = harness::term_value(e, *term) + drawn[i];
+    } else if (const std::string channel = noise_channel(d.target); !channel.empty()) {
+      harness::scale_noise(scenario.environment.errors, channel, drawn[i]);
     } else {
       numeric_target(d.target)->value(scenario) += drawn[i];
     }

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -70,7 +71,15 @@ struct Spec {
   std::vector<double> points;          // operate times (s) or positions along x (ft), increasing
   std::vector<std::size_t> variables;  // indices of kVariables
   std::vector<Dispersion> dispersions;
+  // "IPMODE": the first operate time the cell changes; "IPMODE=8": the first it holds 8.
+  std::vector<std::string> transitions;
 };
+
+struct Transition {
+  std::string cell;
+  std::optional<double> value;  // NaN when the text after '=' is not a number (parse_spec refuses it)
+};
+Transition parse_transition(const std::string& text);
 
 // The [montecarlo] table of the scenario file `text` (named `file` in messages); `scenario` is that
 // file already parsed, `program` the avionics it runs (for stl.CELL targets).

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <tuple>
 
 #include <fmt/format.h>
 
+#include "report/campaign.hpp"
 #include "report/downsample.hpp"
 #include "report/markup.hpp"
 #include "report/numbers.hpp"
@@ -333,6 +335,142 @@ std::string routine_cycles_chart(const ConfigCycles& config) {
     c.bars.push_back(timing_bar(r.name, r, fmt::format("max {} us", fixed(r.max_us, 1))));
   }
   return render(c);
+}
+
+}  // namespace sharp::report
+
+// ---- campaign charts (report/campaign.hpp) ---------------------------------------------------------
+
+namespace sharp::report {
+namespace {
+
+constexpr double campaign_height = plot_bottom + 46;
+
+// Stretches of consecutive finite values, as index ranges [first, last).
+std::vector<std::pair<std::size_t, std::size_t>> finite_runs(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < a.size();) {
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) {
+      ++i;
+      continue;
+    }
+    std::size_t j = i;
+    while (j < a.size() && std::isfinite(a[j]) && std::isfinite(b[j])) ++j;
+    out.emplace_back(i, j);
+    i = j;
+  }
+  return out;
+}
+
+std::string names_legend(const std::vector<std::string>& names) {
+  std::string out = R"(<g class="legend">)";
+  double x = plot_left;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += fmt::format(R"(<line x1="{}" y1="16" x2="{}" y2="16" {}/>)", px(x), px(x + 24), stroke(i));
+    out += text(x + 30, 20, "start", names[i]);
+    x += 46 + char_width * double(names[i].size());
+  }
+  return out + "</g>\n";
+}
+
+std::string x_axis(const Ticks& ticks, const Scale& x, const std::string& label) {
+  std::string out;
+  for (double t : ticks.values) {
+    out += line(x(t), plot_top, x(t), plot_bottom, "grid");
+    out += text(x(t), plot_bottom + 16, "middle", ticks.label(t));
+  }
+  return out + text((plot_left + plot_right) / 2, plot_bottom + 36, "middle", label, "axis-label") + "\n";
+}
+
+std::string frame() {
+  return fmt::format(R"(<rect class="frame" x="{}" y="{}" width="{}" height="{}"/>)", px(plot_left), px(plot_top),
+                     px(double(plot_columns)), px(plot_height)) +
+         "\n";
+}
+
+std::string no_values(const std::string& why) {
+  return text((plot_left + plot_right) / 2, (plot_top + plot_bottom) / 2, "middle", why) + "</svg>\n";
+}
+
+std::optional<std::pair<double, double>> widen(std::optional<std::pair<double, double>> r, double v) {
+  if (!std::isfinite(v)) return r;
+  return r ? std::pair{std::min(r->first, v), std::max(r->second, v)} : std::pair{v, v};
+}
+
+std::string band_marks(const BandChart& c, const Band& b, std::size_t config, const Scale& x, const Scale& y) {
+  const char* colour = line_styles[config % line_styles.size()].colour;
+  std::vector<double> low(b.mean.size()), high(b.mean.size());
+  for (std::size_t i = 0; i < b.mean.size(); ++i) {
+    low[i] = b.mean[i] - b.sigma[i];
+    high[i] = b.mean[i] + b.sigma[i];
+  }
+  std::string out;
+  for (const auto& [first, last] : finite_runs(low, high)) {
+    std::string d = "M", mean;
+    for (std::size_t i = first; i < last; ++i) d += fmt::format("{}{} {}", i > first ? " L" : "", px(x(c.points[i])), px(y(high[i])));
+    for (std::size_t i = last; i-- > first;) d += fmt::format(" L{} {}", px(x(c.points[i])), px(y(low[i])));
+    out += fmt::format(R"(<path class="data band" d="{} Z" fill="{}" fill-opacity="0.18" stroke="none"><title>{} mean +- sigma</title></path>)",
+                       d, colour, escape(b.config));
+    for (std::size_t i = first; i < last; ++i) {
+      mean += fmt::format("{}{} {}", i > first ? " L" : "M", px(x(c.points[i])), px(y(b.mean[i])));
+      out += fmt::format(R"(<circle class="data" cx="{}" cy="{}" r="2.5" fill="{}"><title>{} at {}: mean {}, sigma {}</title></circle>)",
+                         px(x(c.points[i])), px(y(b.mean[i])), colour, escape(b.config), exact(c.points[i]),
+                         exact(b.mean[i]), exact(b.sigma[i]));
+    }
+    out += fmt::format(R"(<path fill="none" {} d="{}"/>)", stroke(config), mean);
+  }
+  for (const auto& [first, last] : finite_runs(b.nominal, b.nominal)) {
+    std::string d;
+    for (std::size_t i = first; i < last; ++i) d += fmt::format("{}{} {}", i > first ? " L" : "M", px(x(c.points[i])), px(y(b.nominal[i])));
+    out += fmt::format(R"(<path class="nominal" fill="none" stroke="{}" stroke-width="1" stroke-dasharray="2 3" d="{}"/>)", colour, d);
+  }
+  return out + "\n";
+}
+
+}  // namespace
+
+std::string band_chart(const BandChart& c) {
+  const std::string label = c.unit.empty() ? c.variable : fmt::format("{} ({})", c.variable, c.unit);
+  std::string out = open_svg(campaign_height, label + ": mean +- sigma per configuration") + frame();
+  std::optional<std::pair<double, double>> range;
+  for (const Band& b : c.bands)
+    for (std::size_t i = 0; i < b.mean.size(); ++i) {
+      range = widen(widen(range, b.mean[i] - b.sigma[i]), b.mean[i] + b.sigma[i]);
+      range = widen(range, b.nominal[i]);
+    }
+  if (c.points.empty() || !range) return out + no_values("no run reached a point");
+  const auto yticks = nice_ticks(range->first, range->second, 6);
+  const auto xticks = nice_ticks(c.points.front(), c.points.back(), 10);
+  const Scale y(yticks.lo, yticks.hi, plot_bottom, plot_top);
+  const Scale x(xticks.lo, xticks.hi, plot_left, plot_right);
+  out += x_axis(xticks, x, c.axis_label) + value_axis(yticks, y, label);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < c.bands.size(); ++i) {
+    out += band_marks(c, c.bands[i], i, x, y);
+    names.push_back(c.bands[i].config);
+  }
+  return out + names_legend(names) + "</svg>\n";
+}
+
+std::string touchdown_chart(const std::vector<std::string>& configs, const std::vector<TouchdownPoint>& points) {
+  std::string out = open_svg(campaign_height, "touchdown points, every configuration") + frame();
+  std::optional<std::pair<double, double>> xs, ys;
+  for (const TouchdownPoint& p : points) {
+    xs = widen(xs, p.x_ft);
+    ys = widen(ys, p.y_ft);
+  }
+  if (!xs || !ys) return out + no_values("no run touched down");
+  const auto xticks = nice_ticks(xs->first, xs->second, 10);
+  const auto yticks = nice_ticks(ys->first, ys->second, 6);
+  const Scale x(xticks.lo, xticks.hi, plot_left, plot_right);
+  const Scale y(yticks.lo, yticks.hi, plot_bottom, plot_top);
+  out += x_axis(xticks, x, "touchdown x along the runway (ft)") + value_axis(yticks, y, "touchdown y (ft)");
+  for (const TouchdownPoint& p : points)
+    out += fmt::format(R"(<circle class="data" cx="{}" cy="{}" r="2.5" fill="{}" fill-opacity="0.7"><title>run {}, {}: x {} ft, y {} ft</title></circle>)",
+                       px(x(p.x_ft)), px(y(p.y_ft)), line_styles[p.config % line_styles.size()].colour, p.run,
+                       escape(configs.at(p.config)), exact(p.x_ft), exact(p.y_ft)) +
+           "\n";
+  return out + names_legend(configs) + "</svg>\n";
 }
 
 }  // namespace sharp::report

@@ -9,6 +9,7 @@
 #include "report/document.hpp"
 #include "report/markup.hpp"
 #include "report/numbers.hpp"
+#include "report/page.hpp"
 #include "report/render.hpp"
 #include "report/sections.hpp"
 
@@ -68,8 +69,9 @@ document.body.dataset.plots=String(drawn);
 if(document.body.dataset.status==="loading")document.body.dataset.status="ok";
 });)js";
 
-// Rows [first, last) of the table (all by default).
-std::string html_table(const Table& t, std::size_t first = 0, std::size_t last = std::string::npos) {
+}  // namespace
+
+std::string html_table(const Table& t, std::size_t first, std::size_t last) {
   std::string out = "<table><thead><tr>";
   for (const auto& c : t.columns)
     out += fmt::format("<th{}>{}</th>", c.numeric ? R"( class="num")" : "", escape(c.header));
@@ -84,6 +86,20 @@ std::string html_table(const Table& t, std::size_t first = 0, std::size_t last =
   }
   return out + "</tbody></table>\n";
 }
+
+std::string page_open(const std::string& title, const std::vector<std::pair<std::string, std::string>>& nav) {
+  std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
+  page += "<title>" + escape(title) + "</title>\n<style>" + style + "</style>\n";
+  page += std::string("<script>") + error_hook + "</script>\n</head>\n";
+  page += "<body data-status=\"loading\" data-plots=\"0\">\n<header>\n<h1>" + escape(title) + "</h1>\n<nav>";
+  for (const auto& [id, name] : nav) page += fmt::format(R"(<a href="#{}">{}</a>)", id, name);
+  return page + "</nav>\n</header>\n<main>\n";
+}
+
+std::string page_close() { return "</main>\n<script>" + std::string(plot_check) + "</script>\n</body>\n</html>\n"; }
+
+namespace {
 
 std::string notes_list(const Table& t) {
   if (t.notes.empty()) return "";
@@ -183,18 +199,12 @@ constexpr Section sections[] = {{"summary", "Summary", summary},
 }  // namespace
 
 std::string render_html(const Document& d) {
-  const auto title = fmt::format("SHARP comparison: {}", d.scenario.name);
-  std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  page += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-  page += "<title>" + escape(title) + "</title>\n<style>" + style + "</style>\n";
-  page += std::string("<script>") + error_hook + "</script>\n</head>\n";
-  page += "<body data-status=\"loading\" data-plots=\"0\">\n<header>\n<h1>" + escape(title) + "</h1>\n<nav>";
-  for (const auto& s : sections) page += fmt::format(R"(<a href="#{}">{}</a>)", s.id, s.title);
-  page += "</nav>\n</header>\n<main>\n";
+  std::vector<std::pair<std::string, std::string>> nav;
+  for (const auto& s : sections) nav.emplace_back(s.id, s.title);
+  std::string page = page_open(fmt::format("SHARP comparison: {}", d.scenario.name), nav);
   for (const auto& s : sections)
     page += fmt::format("<section id=\"{}\">\n<h2>{}</h2>\n{}</section>\n", s.id, s.title, s.render(d));
-  page += "</main>\n<script>" + std::string(plot_check) + "</script>\n</body>\n</html>\n";
-  return page;
+  return page + page_close();
 }
 
 }  // namespace sharp::report
