@@ -1,4 +1,4 @@
-sharp_test(deck_tests parse.cpp examples.cpp LIBS sharp_deck sharp_program)
+sharp_test(deck_tests parse.cpp examples.cpp montecarlo.cpp LIBS sharp_deck sharp_program)
 sharp_test_runs_cli(deck_tests)
 
 # The parsers' fuzzers (tests/fuzz), built with clang in their own project; not under the

@@ -9,6 +9,7 @@
 
 #include "avionics-fixed/program.hpp"
 #include "cli/commands.hpp"
+#include "deck/campaign.hpp"
 #include "deck/convert.hpp"
 #include "deck/deck.hpp"
 #include "deck/driver.hpp"
@@ -51,8 +52,7 @@ struct ConvertOptions {
 void run_convert(const ConvertOptions& o) {
   const std::string text = read_text(o.deck);
   if (!deck::looks_like_deck(text)) throw Error(o.deck + " is not a job deck (its first card is no deck command)");
-  const std::string toml = "# converted by `sharp convert` from the job deck " + o.deck + " (docs/decks.md)\n" +
-                           harness::write_scenario(convert(o.deck, text).scenario);
+  const std::string toml = deck::converted_text(convert(o.deck, text)).text;
   if (o.output.empty()) {
     std::cout << toml;
     return;

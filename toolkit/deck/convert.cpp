@@ -37,6 +37,7 @@ class Converter {
       std::visit([this](const auto& i) { take(i); }, item);
     }
     finish_wind();
+    finish_montecarlo();
     std::stable_sort(out_.scenario.events.begin(), out_.scenario.events.end(),
                      [](const harness::Event& a, const harness::Event& b) { return a.time_s < b.time_s; });
     if (!errors_.empty()) throw SourceError(first_error_, errors_);
@@ -45,6 +46,8 @@ class Converter {
 
  private:
   static constexpr int kDefaultTrimCycles = 500;  // section 4.4: TRIM's default
+  static constexpr double kIterationLimit = 30;   // B-3: "Present limit on iteration number is 30"
+  static constexpr double kLastMode = 15;         // IMDSWT(1,j): modes 0 .. 15 press ID(1) .. ID(16)
 
   void error(const SourcePos& pos, const std::string& message) {
     if (errors_.empty()) {
@@ -93,7 +96,9 @@ class Converter {
     harness::Scenario& s = out_.scenario;
     switch (c.kind) {
       case CommandKind::icrn:
-        if (operating_) return error(c.pos, "ICRN after OPRN: the I.C. cycles come before operate (card out of place)");
+        if (operating_)
+          return error(c.pos, "ICRN after OPRN: the I.C. cycles come before operate (card out of place; to fly the "
+                              "flight again, put LOOP n before the first ICRN)");
         s.ic_frames += static_cast<int>(c.argument);
         return;
       case CommandKind::trim:
@@ -118,6 +123,103 @@ class Converter {
       case CommandKind::mesg: return print(PrintKind::message, c.pos, c.text);
       case CommandKind::end: ended_ = true; return;
     }
+  }
+
+  // The Monte Carlo cards declare the campaign: they come before operate, once each (DISP blocks add up).
+  bool before_operate(const SourcePos& pos, std::string_view card) {
+    if (operating_) error(pos, fmt::format("{} after OPRN: the Monte Carlo option is declared before operate (card out of place)", card));
+    return !operating_;
+  }
+
+  void take(const Loop& l) {
+    if (!before_operate(l.pos, "LOOP")) return;
+    if (loop_) return error(l.pos, fmt::format("a second LOOP card (the first is at line {})", loop_->pos.line));
+    loop_ = l;
+    note(l.pos, fmt::format("LOOP {}: `sharp run` flies the nominal flight once, `sharp montecarlo` flies the {} runs",
+                            l.runs, l.runs));
+  }
+
+  void take(const StatPoints& p) {
+    if (!before_operate(p.pos, "STAT")) return;
+    if (stat_) return error(p.pos, fmt::format("a second STAT card (the first is at line {})", stat_->pos.line));
+    stat_ = p;
+  }
+
+  void take(const DispersionBlock& b) {
+    if (!before_operate(b.pos, "DISP")) return;
+    if (!first_disp_) first_disp_ = b.pos;
+    for (const DispersionCard& c : b.cards) vary(c);
+  }
+
+  // The target a deck cell varies as, and the factor from the cell's unit to the target's.
+  struct Target {
+    std::string name;
+    double scale = 1;
+  };
+  static std::optional<Target> target_of(Use use) {
+    switch (use) {
+      case Use::trim_x: return Target{"trim.x_ft"};
+      case Use::trim_y: return Target{"trim.y_ft"};
+      case Use::trim_height: return Target{"trim.height_ft"};
+      case Use::trim_veq: return Target{"trim.veq_kt"};
+      case Use::trim_gamma: return Target{"trim.gamma_deg"};
+      case Use::trim_psi: return Target{"trim.psi_deg"};
+      case Use::wind_speed: return Target{"environment.wind_kt", 1 / aircraft::kFpsPerKt};  // VOS is in ft/s
+      case Use::turbulence: return Target{"environment.turbulence"};
+      default: return std::nullopt;
+    }
+  }
+
+  void vary(const DispersionCard& c) {
+    const std::string cell = fmt::format("{}({})", common_name(c.common), c.index);
+    Target target;
+    if (c.common == Common::IST) {
+      if (!program_.block->covering(c.index))
+        return error(c.pos, fmt::format("IST({}) is not a cell of the STL common block", c.index));
+      target.name = "stl." + harness::cell_name(*program_.block, c.index);
+    } else {
+      const CellInfo* info = find_cell(c.common, c.index);
+      if (!info) return error(c.pos, fmt::format("{} is not a cell the report names (Appendix A, B-1 to B-3)", cell));
+      const auto t = target_of(info->use);
+      if (!t)
+        return error(c.pos, fmt::format("{} {} cannot vary from run to run: DISP varies the initial condition (A(232), "
+                                        "A(233), A(238) to A(241)), the wind speed VOS BT(49), the turbulence ITURB IB(4) "
+                                        "and STL cells IST(n)", cell, info->name));
+      target = *t;
+      if (info->use == Use::wind_speed) wind_varied_ = c.pos;
+    }
+    for (const Varied& v : varied_)
+      if (v.target == target.name)
+        return error(c.pos, fmt::format("{} varies twice (the first DISP card at line {})", cell, v.pos.line));
+    Varied v{target.name, c.spread, 0, {}, {}, {}, c.pos};
+    const bool turbulence = target.name == "environment.turbulence";
+    if (turbulence != (c.spread == Spread::choice))
+      return error(c.pos, turbulence ? fmt::format("{} ITURB varies by CHOICE 0 1 (none, light)", cell)
+                                     : fmt::format("{} varies by NORMAL or UNIFORM; CHOICE is for ITURB IB(4)", cell));
+    const std::vector<double>& n = c.numbers;
+    if (c.spread == Spread::choice) {
+      for (double x : n) {
+        if (x != 0 && x != 1) return error(c.pos, fmt::format("{} ITURB = {:g}: the deck's turbulence is 0 (none) or 1 (light)", cell, x));
+        v.values.emplace_back(x == 0 ? "none" : "light");
+      }
+    } else if (c.spread == Spread::normal) {
+      v.sigma = n[0] * target.scale;
+      if (n.size() == 3) v.min = n[1] * target.scale, v.max = n[2] * target.scale;
+    } else {
+      v.min = n[0] * target.scale;
+      v.max = n[1] * target.scale;
+    }
+    varied_.push_back(std::move(v));
+  }
+
+  void finish_montecarlo() {
+    if (!loop_) {
+      if (stat_) error(stat_->pos, "STAT without LOOP: the statistics points belong to a Monte Carlo deck (LOOP n)");
+      if (first_disp_) error(*first_disp_, "DISP without LOOP: what varies from run to run belongs to a Monte Carlo deck (LOOP n)");
+      return;
+    }
+    if (wind_varied_ && iwind_ != 2) error(*wind_varied_, "DISP varies VOS BT(49), but IWIND IB(13) is not 2: there is no wind to vary");
+    out_.montecarlo = MonteCarlo{loop_->pos, loop_->runs, stat_, varied_};
   }
 
   void take(const DataBlock& b) {
@@ -218,6 +320,8 @@ class Converter {
       return error(c.pos, fmt::format("IST({}) is not a cell of the STL common block: no routine of this program "
                                       "names it (the 4D guidance cells come with issue 8)",
                                       c.index));
+    if (const std::string fault = mode_switch_fault(*block.covering(c.index), c.index, c.value); !fault.empty())
+      return error(c.pos, fault);
     const std::string name = harness::cell_name(block, c.index);
     if (!operating_) {  // a cell set twice keeps its last value, as a scenario file's [stl] table can only say
       std::vector<harness::CellValue>& cells = out_.scenario.cells;
@@ -231,6 +335,25 @@ class Converter {
     out_.scenario.events.push_back(std::move(e));
   }
 
+  // IMDSWT(1,j) is a mode number, IMDSWT(2,j) the iteration that presses it (B-3, docs/routines.md
+  // INPUT): the 360's limits are the deck's, though this INPUT counts further.
+  static std::string mode_switch_fault(const common::CellSpec& spec, int cell, double value) {
+    if (spec.name != "IMDSWT") return {};
+    const int element = cell - spec.cell + 1;
+    const int j = (element + 1) / 2;
+    if (element % 2 == 1) {
+      if (value != std::floor(value) || value < 0 || value > kLastMode)
+        return fmt::format("IMDSWT(1,{}) = {:g} is not a mode number (0 to 15, the buttons ID(1) to ID(16), B-3)", j, value);
+      return {};
+    }
+    if (value != std::floor(value) || value < 0)
+      return fmt::format("IMDSWT(2,{}) = {:g} is not an iteration number (a whole number of operate cycles)", j, value);
+    if (value > kIterationLimit)
+      return fmt::format("IMDSWT(2,{}) = {:g}: the present limit on iteration number is {:g} (Appendix B-3)", j, value,
+                         kIterationLimit);
+    return {};
+  }
+
   const Deck& deck_;
   const harness::Program& program_;
   Conversion out_;
@@ -241,6 +364,10 @@ class Converter {
   int iwind_ = 1;
   double vos_fps_ = 0;
   SourcePos vos_pos_;
+  std::optional<Loop> loop_;
+  std::optional<StatPoints> stat_;
+  std::optional<SourcePos> first_disp_, wind_varied_;
+  std::vector<Varied> varied_;
 };
 
 }  // namespace

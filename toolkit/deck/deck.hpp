@@ -1,8 +1,9 @@
 #pragma once
-// The report's legacy job deck (section 4.4, Tables 4.1-4.6) as a typed syntax tree: the BASIC
-// DRIVER's command sets (DATA, UDAT, ICRN, TRIM, OPRN, PRNT, DYNC, MESG, END), the TSS QUALIFY cards
-// and the job-control cards around them. Parsing needs nothing but the text: it is the layer the
+// The report's legacy job deck (section 4.4, Tables 4.1-4.8) as a typed syntax tree: the BASIC
+// DRIVER's command sets (DATA, UDAT, ICRN, TRIM, OPRN, PRNT, DYNC, MESG, END; the Monte Carlo
+// option's LOOP, STAT and DISP), the TSS QUALIFY cards and the job-control cards around them. Parsing needs nothing but the text: it is the layer the
 // fuzzer drives (tests/fuzz). What the cells mean is deck/cells.hpp; running a deck is deck/convert.hpp.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -68,7 +69,42 @@ struct JobCard {
   std::string text;
 };
 
-using Item = std::variant<DataBlock, Command, Qualify, JobCard>;
+// The Monte Carlo option (section 5.4 (6): "a looping capability has been added"). Table 4.8's card
+// images are withheld from this copy, so the three cards are this reconstruction's (docs/decks.md).
+// LOOP n: the flight the deck describes is flown n times, runs N = 1 .. n (STAT's N, IA(1298)).
+struct Loop {
+  SourcePos pos;
+  std::uint64_t runs = 1;
+};
+
+// STAT t1 t2 ... (operate times, s) or STAT X x1 x2 ... (positions along x, ft): the points K where
+// STAT (Table 4.9) keeps the mean and variance of its five errors.
+struct StatPoints {
+  SourcePos pos;
+  bool along_x = false;
+  std::vector<double> points;
+};
+
+// One card of a DISP block: `CELL DISTRIBUTION numbers [comment]`, CELL as the input echo names it
+// (A(241), BT(49), IB(4), IST(1297)); the numbers are offsets from the cell's value in the deck:
+// NORMAL sigma [min max], UNIFORM min max, CHOICE v1 v2 ... (values of the cell itself).
+enum class Spread : unsigned char { normal, uniform, choice };
+struct DispersionCard {
+  SourcePos pos;
+  Common common = Common::A;
+  int index = 0;
+  Spread spread = Spread::normal;
+  std::vector<double> numbers;
+  std::string comment;
+};
+
+// DISP ... /: what varies from run to run.
+struct DispersionBlock {
+  SourcePos pos;
+  std::vector<DispersionCard> cards;
+};
+
+using Item = std::variant<DataBlock, Command, Qualify, JobCard, Loop, StatPoints, DispersionBlock>;
 
 struct Deck {
   std::filesystem::path file;

@@ -71,6 +71,37 @@ bool starts_number(std::string_view s) {
 
 constexpr std::string_view kJobCards[] = {"LOGON", "LOGOFF", "JBLB", "LOAD", "RUN", "MMSG", "ASG", "FREE"};
 constexpr std::string_view kCommands[] = {"ICRN", "TRIM", "OPRN", "PRNT", "DYNC", "MESG", "END"};
+// The Monte Carlo option's cards (deck.hpp).
+constexpr std::string_view kMonteCarloCards[] = {"LOOP", "STAT", "DISP"};
+
+bool is_monte_carlo_card(std::string_view word) {
+  return std::find(std::begin(kMonteCarloCards), std::end(kMonteCarloCards), word) != std::end(kMonteCarloCards);
+}
+
+struct Distribution {
+  std::string_view name;
+  Spread spread;
+  std::size_t least, most;  // how many numbers it takes
+  std::string_view form;
+};
+constexpr Distribution kDistributions[] = {
+    {"NORMAL", Spread::normal, 1, 3, "NORMAL sigma [min max]"},
+    {"UNIFORM", Spread::uniform, 2, 2, "UNIFORM min max"},
+    {"CHOICE", Spread::choice, 1, 16, "CHOICE v1 v2 ..."},
+};
+
+// A(241), IA(10), BT(49), IB(4), IST(1297): the cell as the input echo names it.
+std::optional<std::pair<Common, int>> cell_reference(std::string_view s) {
+  static constexpr std::pair<std::string_view, Common> kCommons[] = {
+      {"A", Common::A}, {"IA", Common::IA}, {"BT", Common::BT}, {"IB", Common::IB}, {"IST", Common::IST}};
+  const std::size_t open = s.find('(');
+  if (open == std::string_view::npos || s.back() != ')') return std::nullopt;
+  const std::string_view name = s.substr(0, open);
+  const auto* c = std::find_if(std::begin(kCommons), std::end(kCommons), [&](const auto& k) { return k.first == name; });
+  const auto index = positive_integer(s.substr(open + 1, s.size() - open - 2));
+  if (c == std::end(kCommons) || !index) return std::nullopt;
+  return std::pair{c->second, *index};
+}
 
 bool is_job_card(std::string_view word) {
   return word.substr(0, 2) == ".." || std::find(std::begin(kJobCards), std::end(kJobCards), word) != std::end(kJobCards);
@@ -102,6 +133,7 @@ class Parser {
   Deck parse() {
     while (next_ < lines_.size()) card();
     if (block_) fail(block_->pos, expected_slash());
+    if (disp_) fail(disp_->pos, expected_disp_slash());
     return std::move(deck_);
   }
 
@@ -113,6 +145,9 @@ class Parser {
     return "expected '/' to end the " + std::string(block_->user ? "UDAT" : "DATA") + " block begun at line " +
            std::to_string(block_->pos.line);
   }
+  std::string expected_disp_slash() const {
+    return "expected '/' to end the DISP block begun at line " + std::to_string(disp_->pos.line);
+  }
 
   void card() {
     line_ = next_++;
@@ -121,17 +156,21 @@ class Parser {
     if (t.empty() || t[0].text.front() == '*') return;  // blank, or a comment card
     const std::string word = upper(t[0].text);
     if (block_) return block_card(t, word, line);
+    if (disp_) return disp_card(t, word, line);
     if (ended_ && word != "LOGOFF")
       fail(at(t[0].column), "a card after END: only LOGOFF may follow the DRIVER's END");
     if (word == "QUALIFY") return qualify(t[0], line);
     if (is_job_card(word)) return job_card(t, word, line);
     if (word == "DATA" || word == "UDAT") return open_block(t, word);
     if (const auto kind = command_kind(word)) return command(t, *kind, line);
+    if (word == "LOOP") return loop(t, line);
+    if (word == "STAT") return stat(t, line);
+    if (word == "DISP") return open_disp(t);
     if (starts_number(word)) fail(at(t[0].column), "a data card outside a DATA or UDAT block (expected a command)");
     if (word == "/") fail(at(t[0].column), "'/' with no DATA or UDAT block open (card out of place)");
     fail(at(t[0].column), "unknown command '" + std::string(t[0].text) +
-                              "' (expected DATA, UDAT, ICRN, TRIM, OPRN, PRNT, DYNC, MESG, END, QUALIFY or a "
-                              "job-control card)");
+                              "' (expected DATA, UDAT, ICRN, TRIM, OPRN, PRNT, DYNC, MESG, END, LOOP, STAT, DISP, "
+                              "QUALIFY or a job-control card)");
   }
 
   void driver_command(const Token& t) {
@@ -206,6 +245,77 @@ class Parser {
     }
     if (kind == CommandKind::end) ended_ = true;
     deck_.items.emplace_back(std::move(c));
+  }
+
+  // LOOP n
+  void loop(const std::vector<Token>& t, std::string_view line) {
+    driver_command(t[0]);
+    if (t.size() < 2) fail(end_of(line), "expected the number of runs after LOOP (LOOP n)");
+    if (t.size() > 2) fail(at(t[2].column), "unexpected '" + std::string(t[2].text) + "' after LOOP n");
+    const auto n = positive_integer(t[1].text);
+    if (!n) fail(at(t[1].column), fmt::format("'{}' is not a loop count (the number of runs, a positive integer)", t[1].text));
+    deck_.items.emplace_back(Loop{at(t[0].column), static_cast<std::uint64_t>(*n)});
+  }
+
+  // STAT t1 t2 ... or STAT X x1 x2 ...
+  void stat(const std::vector<Token>& t, std::string_view line) {
+    driver_command(t[0]);
+    StatPoints s{at(t[0].column), t.size() > 1 && upper(t[1].text) == "X", {}};
+    const std::size_t first = s.along_x ? 2 : 1;
+    if (t.size() <= first)
+      fail(end_of(line), s.along_x ? "expected the positions along x (ft) after STAT X" : "expected the operate times (s) of the statistics points after STAT (or STAT X positions)");
+    for (std::size_t i = first; i < t.size(); ++i) {
+      const auto v = number(t[i].text);
+      if (!v) fail(at(t[i].column), fmt::format("'{}' is not a point ({})", t[i].text, s.along_x ? "a position along x in feet" : "an operate time in seconds"));
+      s.points.push_back(*v);
+    }
+    deck_.items.emplace_back(std::move(s));
+  }
+
+  void open_disp(const std::vector<Token>& t) {
+    driver_command(t[0]);
+    if (t.size() > 1) fail(at(t[1].column), "DISP takes no argument: its cards follow, ended by '/'");
+    disp_ = DispersionBlock{at(t[0].column), {}};
+  }
+
+  void disp_card(const std::vector<Token>& t, const std::string& word, std::string_view line) {
+    if (word == "/") {
+      if (t.size() > 1) fail(at(t[1].column), "'/' ends the block and stands alone on its card");
+      deck_.items.emplace_back(std::move(*disp_));
+      disp_.reset();
+      return;
+    }
+    DispersionCard c;
+    c.pos = at(t[0].column);
+    const auto cell = cell_reference(word);
+    if (!cell)
+      fail(c.pos, fmt::format("'{}' is not a cell (A(n), IA(n), BT(n), IB(n) or IST(n)); {}", t[0].text,
+                              expected_disp_slash()));
+    c.common = cell->first;
+    c.index = cell->second;
+    if (t.size() < 2) fail(end_of(line), "expected the distribution after the cell (NORMAL, UNIFORM or CHOICE)");
+    const std::string kind = upper(t[1].text);
+    const auto* d = std::find_if(std::begin(kDistributions), std::end(kDistributions),
+                                 [&](const Distribution& k) { return k.name == kind; });
+    if (d == std::end(kDistributions))
+      fail(at(t[1].column), fmt::format("'{}' is not a distribution (NORMAL, UNIFORM or CHOICE)", t[1].text));
+    c.spread = d->spread;
+    std::size_t i = 2;
+    for (; i < t.size() && c.numbers.size() < d->most; ++i) {
+      const auto v = number(t[i].text);
+      if (!v) break;  // the card's comment begins
+      c.numbers.push_back(*v);
+    }
+    const bool normal_pair = c.spread == Spread::normal && c.numbers.size() == 2;
+    if (c.numbers.size() < d->least || normal_pair)
+      fail(i < t.size() ? at(t[i].column) : end_of(line), fmt::format("expected {} (the numbers are offsets from the "
+                                                                     "cell's value in the deck)", d->form));
+    if (i < t.size()) c.comment = std::string(trim(line.substr(static_cast<std::size_t>(t[i].column - 1))));
+    disp_->cards.push_back(std::move(c));
+  }
+
+  SourcePos end_of(std::string_view line) const {
+    return at(static_cast<int>(line.find_last_not_of(kSpace) == std::string_view::npos ? 0 : line.find_last_not_of(kSpace)) + 2);
   }
 
   static std::string_view argument_meaning(CommandKind k) {
@@ -316,6 +426,7 @@ class Parser {
   std::size_t next_ = 0, line_ = 0;
   Deck deck_;
   std::optional<DataBlock> block_;
+  std::optional<DispersionBlock> disp_;
   bool has_run_ = false, running_ = false, ended_ = false;
 };
 
@@ -352,7 +463,8 @@ bool looks_like_deck(std::string_view text) {
     start = nl + 1;
     if (t.empty() || t[0].text.front() == '*' || t[0].text.front() == '#') continue;
     const std::string word = upper(t[0].text);
-    return word == "QUALIFY" || word == "DATA" || word == "UDAT" || is_job_card(word) || command_kind(word);
+    return word == "QUALIFY" || word == "DATA" || word == "UDAT" || is_job_card(word) || command_kind(word) ||
+           is_monte_carlo_card(word);
   }
   return false;
 }
