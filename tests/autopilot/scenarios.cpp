@@ -1,6 +1,8 @@
 // The autopilot scenarios of issue 6 (examples/autopilot/), flown in the closed loop: each form flies
-// its own aircraft (independent) and stays within the scenario's bounds; the fixed form and the 1819A
-// listing fly to the bit in every STL cell; no overflow; every 1819A frame within the 50 ms.
+// its own aircraft (independent) and stays within the scenario's bounds; from the comparison verdict,
+// the fixed form and the 1819A listing the same in every STL cell and trajectory variable over the
+// whole run, no overflow, every 1819A frame within the 50 ms, and where the float form's lockstep
+// cells are comparable (the FPA hold) the whole verdict (docs/autopilot.md, "The verdict").
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -24,13 +26,15 @@ using namespace sharp::harness;
 namespace {
 
 // A trajectory variable held within [low, high], relative to its value at the first frame (the
-// trim's), from `from_s` to `to_s`; with `mean_s`, its mean over the last `mean_s` seconds is.
+// trim's) unless `absolute`, from `from_s` to `to_s`; with `mean_s`, its mean over the last `mean_s`
+// seconds is.
 struct Bound {
   std::string_view variable;
   double low, high;
   double from_s = 0;
   double to_s = std::numeric_limits<double>::infinity();
   double mean_s = 0;
+  bool absolute = false;
 };
 
 // The calibrated airspeed carries the gust itself (sigma_u 6.9 ft/s, 4 kt, in light turbulence at
@@ -60,10 +64,10 @@ double value(const ConfigRun& c, std::size_t frame, std::size_t column) {
   return c.trajectory[frame * kTrajectory.size() + column];
 }
 
-// The extreme excursions of a variable over the bound's interval, from its first value.
+// The extreme excursions of a variable over the bound's interval, from its first value (or from 0).
 std::pair<double, double> excursion(const ConfigRun& c, const Bound& b, double frame_s) {
   const std::size_t column = trajectory_column(b.variable);
-  const double reference = value(c, 0, column);
+  const double reference = b.absolute ? 0.0 : value(c, 0, column);
   const auto window = static_cast<std::size_t>(std::max(1.0, std::round(b.mean_s / frame_s)));
   double low = std::numeric_limits<double>::infinity(), high = -low, sum = 0;
   for (std::size_t k = 0; k < c.frames; ++k) {
@@ -84,9 +88,47 @@ const ConfigRun& config(const RunResult& r, std::string_view name) {
   return *it;
 }
 
+// What the comparison verdict asserts of the float form. `flight`: its own flight, within the bounds;
+// in lockstep its attitude integral runs open loop (the fixed form's command holds the attitude it
+// integrates against), so it leaves any tolerance in a run of minutes in turbulence or with a capture
+// (docs/autopilot.md, "The verdict"). `whole`: the whole verdict passes, float cells included.
+enum class FloatVerdict { flight, whole };
+
+// The first STL word in which the fixed form and the 1819A listing differ, as "cell at time" (empty:
+// none). The 18-bit patterns, so that -0 against +0 counts; named, because the whole run's vectors are
+// too long for a failure message.
+std::string first_word_difference(const RunResult& r) {
+  const ConfigRun& a = config(r, "fixed");
+  const ConfigRun& b = config(r, "1819");
+  if (a.bits.size() != b.bits.size()) return "runs of different lengths";
+  const std::size_t n = r.cells.size();
+  for (std::size_t i = 0; i < a.bits.size(); ++i)
+    if (a.bits[i] != b.bits[i])
+      return r.cell_names[i % n] + " at " + std::to_string(static_cast<double>(i / n) * r.frame_s) + " s";
+  return {};
+}
+
+bool exact_pair(const nlohmann::json& d) {
+  const auto name = [](const nlohmann::json& n) { return n.get<std::string>(); };
+  return name(d["a"]) != "float" && name(d["b"]) != "float";
+}
+
+// The verdict's lines between the fixed form and the 1819A listing: every STL cell and every trajectory
+// variable the same over the whole run (the comparison is to the bit for them: tolerance 0).
+void check_exact_pairs(const nlohmann::json& doc) {
+  for (const char* part : {"divergence", "trajectory_divergence"})
+    for (const auto& d : doc[part]) {
+      if (!exact_pair(d)) continue;
+      INFO(part << ": " << d["name"].get<std::string>() << " " << d["a"].get<std::string>() << " against "
+                << d["b"].get<std::string>() << ", max " << d["max_abs"].get<double>());
+      CHECK(d["pass"].get<bool>());
+      CHECK(d["max_abs"].get<double>() == 0.0);
+    }
+}
+
 // Every form within every bound over the whole run; fixed and 1819A identical; no overflow; every
-// 1819A frame within the 50 ms.
-void check(std::string_view file, const std::vector<Bound>& bounds) {
+// 1819A frame within the 50 ms; the verdict's lines that `verdict` names.
+void check(std::string_view file, const std::vector<Bound>& bounds, FloatVerdict verdict = FloatVerdict::flight) {
   INFO(file);
   const Flown f = fly(file);
   const RunResult& r = f.result;
@@ -103,14 +145,17 @@ void check(std::string_view file, const std::vector<Bound>& bounds) {
       CHECK(high <= b.high);
     }
   }
-  CHECK(config(r, "fixed").bits == config(r, "1819").bits);
+  CHECK(first_word_difference(r) == std::string());
   CHECK(config(r, "fixed").trajectory == config(r, "1819").trajectory);
-  // The float form is judged by its flight (the bounds above): in lockstep its outer loops' integrals
-  // drift from the fixed ones beyond the single-computation tolerances of the verdict.
   const nlohmann::json doc = comparison_document(r);
+  check_exact_pairs(doc);
   INFO(doc["overflows"].dump(1));
   CHECK(doc["overflows"].empty());
   for (const auto& c : doc["cycles"]["configs"]) CHECK(c["frame"]["max_us"].get<double>() <= emu::kFrameMicros);
+  if (verdict == FloatVerdict::whole) {
+    INFO(doc["verdict"]["failures"].dump(1));
+    CHECK(doc["verdict"]["pass"].get<bool>());
+  }
 }
 
 }  // namespace
@@ -148,12 +193,21 @@ TEST_CASE("altitude select captures +500 ft without oscillation", "[autopilot][v
 }
 
 TEST_CASE("FPA hold keeps the report's Example 2 approach at -6 degrees", "[autopilot][vertical]") {
-  // 30 s at 72 kt on -6 deg: 121.8 ft/s x sin 6 deg x 30 s = 382 ft down.
-  check("vertical-fpa-hold.toml", {{"height", -400, 0}, {"height", -400, -365, 29.9}, {"airspeed", -2, 2, 0, kForever, kSpeedMean}});
+  // 30 s at 72 kt on -6 deg: 121.8 ft/s x sin 6 deg x 30 s = 382 ft down. The whole verdict: the
+  // float cells within the tolerances the scenario derives for the lockstep's open-loop attitude
+  // integral (vertical-fpa-hold.toml, [tolerance]).
+  check("vertical-fpa-hold.toml", {{"height", -400, 0}, {"height", -400, -365, 29.9}, {"airspeed", -2, 2, 0, kForever, kSpeedMean}},
+        FloatVerdict::whole);
 }
 
+// Measured (all three forms): the sink arrested 53 ft down at 5.2 s, the throttle at its 75 deg stop
+// (TASS's go-around rate until TASH stops it) from 5.6 s, 306 ft above the start at 40 s.
 TEST_CASE("go-around at 200 ft arrests the sink, climbs and goes to go-around power", "[autopilot][vertical]") {
-  check("vertical-go-around.toml", {{"height", -70, 400}, {"height", 100, 400, 35}, {"pclp", -1, 60}, {"pclp", 10, 60, 10}});
+  constexpr double kThrottleStop = 75;  // deg of PCLP: docs/aircraft-model.md's servo stop
+  check("vertical-go-around.toml", {{"height", -70, 400},
+                                    {"height", 50, 400, 20},
+                                    {"height", 100, 400, 35},
+                                    {"pclp", kThrottleStop - 0.01, kThrottleStop, 6, kForever, 0, true}});
 }
 
 TEST_CASE("heading select turns the short way to 90 degrees and back", "[autopilot][lateral]") {
