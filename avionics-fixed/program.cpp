@@ -59,6 +59,11 @@ constexpr std::string_view kWashoutDrift =
 // times IKR up to 3 are 0.104 deg, 6 counts of IDLRCS, plus the command's own rounding.
 constexpr std::string_view kWashoutCommandDrift =
     "the rudder command inherits the washout's drift times IKR: 50 counts x 3 = 6 counts of IDLRCS, plus rounding";
+// PITATT's rate-limited command IZG(1) steps to ITHCOM count for count once it has caught up with it, so
+// it carries whatever the float and fixed ITHCOM differ by: the outer loops declare 40 counts of drift
+// for it (program_vertical.cpp, "kDrift").
+constexpr std::string_view kCommandFollowerDrift =
+    "the rate-limited command steps to ITHCOM count for count: it inherits the vertical laws' 40 counts of ITHCOM";
 
 constexpr double kMode = -1, kOperate = 1;
 
@@ -190,7 +195,7 @@ harness::RoutineSpec pitatt() {
               cells(cell::IKTHTI, 0, 0.1), cells(cell::IKTHT, 0, 5)};
   r.outputs = {cells(cell::IDTHCM), cells(cell::IDZTHI), cells(cell::IDELAP)};
   r.state = {cells(cell::ITHCOM, -30, 30), cells(cell::ITHCMR, -15, 15), cells(cell::IZTHI, -10, 10)};
-  r.tolerances = {{"IZTHI", 40, kIntegralDrift}, {"IDELAP", 40, kIntegralDrift}};
+  r.tolerances = {{"ITHCMR", 40, kCommandFollowerDrift}, {"IZTHI", 40, kIntegralDrift}, {"IDELAP", 40, kIntegralDrift}};
   return r;
 }
 
