@@ -372,7 +372,14 @@ VNTAC    STRZ'TACOK
          ENTALK'-1
          STRAL'TACOK
 VNSEL    STRZ'DRFLG
-         ENTAL'MLSOK
+         ENTAL'ILSSL        NAV-ILS: THE ILS WHEN SELECTED AND USABLE
+         JPALZ'VNMLS
+         ENTAL'ILSOK
+         JPALZ'VNMLS
+         ENTALK'3           ILS (ILS.S)
+         STRAL'NAVSL
+         IJP'VLDNAV
+VNMLS    ENTAL'MLSOK
          JPALZ'VNTRY
          ENTAL'MLSTM
          CMAL'MLSDL

@@ -50,6 +50,7 @@ inline constexpr fixed::Routine kTacanRoutine{"TACAN"};
 inline constexpr int kDeadReckoning = 0;
 inline constexpr int kTacan = 1;
 inline constexpr int kMls = 2;
+inline constexpr int kIls = 3;  // nav-ils: while IILSSL selects it and VHFILS finds it usable (ils.hpp)
 
 // SQRT's domain: the argument below 2**31, so that the first Newton step from 65535 stays in a word.
 inline constexpr std::int64_t kSqrtLimit = std::int64_t{1} << 31;
@@ -337,7 +338,11 @@ void vldnav(fixed::CellBlock stl) {
   auto IDRFLG = fixed::bind<P>(cell::IDRFLG, stl);
   using Selection = fixed::value_t<decltype(INAVSL)>;
   IDRFLG = 0_c;
-  if (mls && !(IMLSTM.read() < delay)) {
+  // nav-ils: the ILS when IILSSL selects it and VHFILS found it usable (avionics-fixed/ils.hpp).
+  const bool ils = !(fixed::bind<P>(cell::IILSSL, stl) == 0_c) && !(fixed::bind<P>(cell::IILSOK, stl) == 0_c);
+  if (ils) {
+    INAVSL = Selection::template from_counts<kIls>();
+  } else if (mls && !(IMLSTM.read() < delay)) {
     INAVSL = Selection::template from_counts<kMls>();
   } else if (tacan) {
     INAVSL = Selection::template from_counts<kTacan>();

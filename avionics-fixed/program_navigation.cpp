@@ -9,6 +9,9 @@
 
 #include "aircraft/environment/airfield.hpp"
 #include "avionics-fixed/navigation.hpp"
+#include "avionics-fixed/program_ils.hpp"
+#include "avionics-fixed/program_navfilter.hpp"
+#include "avionics-fixed/program_wind.hpp"
 #include "avionics-fixed/registration.hpp"
 #include "avionics-float/navigation.hpp"
 #include "support/error.hpp"
@@ -63,9 +66,11 @@ constexpr std::string_view kTrigTruncation =
     "SINCOS truncates x, s and each factor's product and quotient (a count of 2**-15 each): up to 3 counts";
 constexpr std::string_view kTacanTruncation =
     "the squares in 16 ft counts (the range and the rise truncated by up to 16 ft, the root rounded): up to 5 "
-    "counts of 4 ft in the horizontal range";
+    "counts of 4 ft in the horizontal range; with UTIL2's real TACAN signals in the closed loop the float form "
+    "has the exact range, the word its rounding: a count more";
 constexpr std::string_view kTacanPositionTruncation =
-    "the horizontal range's 5 counts and SINCOS's 3 counts of 2**-15 over 180000 ft (4 ft): 5.5 counts seen";
+    "the horizontal range's 5 counts and SINCOS's 3 counts of 2**-15 over 180000 ft (4 ft): 5.5 counts seen; "
+    "a count more for the range word's rounding in the closed loop";
 
 harness::RoutineSpec tacan() {
   harness::RoutineSpec r =
@@ -79,8 +84,8 @@ harness::RoutineSpec tacan() {
   r.outputs = {cells(cell::ITCSIN), cells(cell::ITCCOS), cells(cell::ITCHOR), cells(cell::IXTCN),
                cells(cell::IYTCN)};
   r.tolerances = {{"ITCSIN", 3, kTrigTruncation}, {"ITCCOS", 3, kTrigTruncation},
-                  {"ITCHOR", 5, kTacanTruncation}, {"IXTCN", 7, kTacanPositionTruncation},
-                  {"IYTCN", 7, kTacanPositionTruncation}};
+                  {"ITCHOR", 6, kTacanTruncation}, {"IXTCN", 8, kTacanPositionTruncation},
+                  {"IYTCN", 8, kTacanPositionTruncation}};
   return r;
 }
 
@@ -92,7 +97,8 @@ harness::RoutineSpec vldnav() {
            &fl::vldnav, SHARP_FIXED_FORM(fx::vldnav), kNavigation);
   r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IDMVAL, kDiscrete, 0),
               cells(cell::IDS12, kDiscrete, 0),  cells(cell::IDS13, kDiscrete, 0),
-              cells(cell::IMLSDL, 0, 60)};
+              cells(cell::IMLSDL, 0, 60),
+              cells(cell::IILSSL, kDiscrete, 0),  cells(cell::IILSOK, kDiscrete, 0)};  // nav-ils
   r.outputs = {cells(cell::IMLSOK), cells(cell::ITACOK), cells(cell::INAVSL), cells(cell::IDRFLG)};
   r.state = {cells(cell::IMLSTM, 0, 60)};
   return r;
@@ -126,7 +132,19 @@ std::vector<std::pair<int, double>> navigation_block_data() {
 }  // namespace
 
 Area navigation_area() {
-  return {{sblgsn(), tacan(), vldnav()}, {"SBLGSN", "TACAN", "VLDNAV"}, navigation_block_data()};
+  // nav-wind: AIRACC, WIND and ILSWND (program_wind.cpp); WIND after the filters, once they run.
+  std::vector<std::pair<int, double>> block_data = navigation_block_data();
+  for (const auto& value : wind_block_data()) block_data.push_back(value);
+  // nav-ils: VHFILS and SBILS (program_ils.cpp) between TACAN and VLDNAV, which selects the ILS.
+  for (const auto& value : ils_block_data()) block_data.push_back(value);
+  // nav-filter: DIRCOS INERAC INERGM (program_navfilter.cpp) after AIRACC, before WIND. COMFIL belongs
+  // between INERAC and INERGM once its listing has code space (docs/navigation.md, "COMFIL").
+  for (const auto& value : navfilter_block_data()) block_data.push_back(value);
+  return {{sblgsn(), tacan(), vhfils(), sbils(), vldnav(), airacc_routine(), dircos_routine(), inerac_routine(),
+           inergm_routine(), wind_routine(), ilswnd_routine()},
+          {"SBLGSN", "TACAN", "VHFILS", "SBILS", "VLDNAV", "AIRACC", "DIRCOS", "INERAC", "INERGM", "WIND",
+           "ILSWND"},
+          block_data};
 }
 
 }  // namespace sharp::stoland

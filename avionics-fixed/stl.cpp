@@ -57,6 +57,9 @@ std::vector<common::CellSpec> specs() {
 #include "avionics-fixed/stl_lateral_cells.def"
 #include "avionics-fixed/stl_speed_cells.def"
 #include "avionics-fixed/stl_navigation_cells.def"
+#include "avionics-fixed/stl_ils_cells.def"  // nav-ils: the ILS cells
+#include "avionics-fixed/stl_wind_cells.def"  // nav-wind: AIRACC, WIND, ILSWND (issue 7)
+#include "avionics-fixed/stl_navfilter_cells.def"
 #include "avionics-fixed/stl_user_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY

@@ -4,6 +4,7 @@ add_library(sharp_avionics_float
   clock.cpp
   engage.cpp
   hold.cpp
+  ils.cpp
   input.cpp
   integ.cpp
   lateral.cpp
@@ -11,10 +12,12 @@ add_library(sharp_avionics_float
   limit.cpp
   modes.cpp
   navigation.cpp
+  navfilter.cpp
   pitch.cpp
   roll.cpp
   speed.cpp
   vertical.cpp
+  wind.cpp
   # sharp new-routine: NEWFL sources above this line (docs/new-routine.md)
   )
 target_include_directories(sharp_avionics_float PUBLIC ${PROJECT_SOURCE_DIR})

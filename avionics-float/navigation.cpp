@@ -77,7 +77,10 @@ void vldnav(FloatBlock c) {
   const bool tacan = at(c, cell::IDS12) == 0 && at(c, cell::IDS13) == 0;
   at(c, cell::ITACOK) = tacan ? kSet : 0;
   at(c, cell::IDRFLG) = 0;
-  if (mls && at(c, cell::IMLSTM) >= delay) {
+  // nav-ils: the ILS when IILSSL selects it and VHFILS found it usable (avionics-float/ils.cpp).
+  if (at(c, cell::IILSSL) != 0 && at(c, cell::IILSOK) != 0) {
+    at(c, cell::INAVSL) = avionics_fixed::kIls;
+  } else if (mls && at(c, cell::IMLSTM) >= delay) {
     at(c, cell::INAVSL) = avionics_fixed::kMls;
   } else if (tacan) {
     at(c, cell::INAVSL) = avionics_fixed::kTacan;

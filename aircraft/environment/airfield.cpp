@@ -60,6 +60,14 @@ void Airfield::validate() const {
   require_positive("TACAN range limit", tacan.range_max_ft);
   require_positive("TACAN cone of confusion", tacan.cone_of_confusion_rad);
   require_at_most("TACAN cone of confusion", tacan.cone_of_confusion_rad, std::numbers::pi / 2);
+  validate_antenna("ILS localizer antenna", ils.localizer);
+  validate_antenna("ILS glide-slope antenna", ils.glideslope);
+  require_positive("ILS glide path angle", ils.glide_path_rad);
+  require_at_most("ILS glide path angle", ils.glide_path_rad, 15 * kRadPerDeg);
+  require_positive("ILS localizer half course sector", ils.localizer_half_sector_rad);
+  require_at_most("ILS localizer half course sector", ils.localizer_half_sector_rad, 10 * kRadPerDeg);
+  require_positive("ILS glide-slope half sector fraction", ils.glideslope_half_sector_fraction);
+  require_at_most("ILS glide-slope half sector fraction", ils.glideslope_half_sector_fraction, 0.5);
 }
 
 Airfield stoland_airfield() {
@@ -73,6 +81,13 @@ Airfield stoland_airfield() {
   f.mls.elevation[kEl2] = antenna({0, 400, -5}, 40, 0.9, 15, 20);
   f.mls.elevation[kEl3] = antenna({1200, 400, -3}, 20, 0, 10, 3);
   f.tacan.position_ft = {1000, -2000, -15};
+  // The localizer at the MLS azimuth/DME site (SBILS ranges on that DME); ICAO coverage: +-35 deg to
+  // 17 nmi, up to 7 deg. The glide slope abeam the GPIP, 400 ft left (EL2 is right), on the runway's
+  // -6 deg path; 0.45 to 1.75 of the path angle, 10 nmi. ICAO's +-8 deg are about the path's centre
+  // line; seen from the antenna 400 ft beside it, +-30 deg keep the final segment to 700 ft from the
+  // GPIP covered.
+  f.ils.localizer = antenna({3000, 0, -10}, 35, -2, 7, 17);
+  f.ils.glideslope = antenna({0, -400, -5}, 30, 0.45 * 6, 1.75 * 6, 10);
   return f;
 }
 

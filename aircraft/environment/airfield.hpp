@@ -55,10 +55,24 @@ struct TacanSite {
   bool radio_horizon = true;                      // range limited to the line of sight as well
 };
 
+// The VHF ILS (ils.hpp): a localizer facing the approach, and a glide-slope antenna beside the runway,
+// each with its proportional sector (ICAO Annex 10 Vol I 3.1.3.7 and 3.1.5.6): the localizer's DDM is
+// 0.155 at the half course sector, the glide slope's 0.0875 at its half sector, 0.12 of the path angle
+// above and below it. The fix (SBILS) takes its range from the MLS DME, collocated with the localizer.
+struct IlsSites {
+  Antenna localizer;
+  Antenna glideslope;
+  double glide_path_rad = 6 * kRadPerDeg;         // the STOL path, positive: descending at -6 deg
+  double localizer_half_sector_rad = 3 * kRadPerDeg;
+  double glideslope_half_sector_fraction = 0.12;  // of glide_path_rad
+  double glideslope_half_sector_rad() const { return glideslope_half_sector_fraction * glide_path_rad; }
+};
+
 struct Airfield {
   double runway_heading_mag_rad = 0;  // runway x axis, from magnetic north
   MlsSites mls;
   TacanSite tacan;
+  IlsSites ils;
 
   void validate() const;  // throws sharp::Error naming the bad field
 };

@@ -12,6 +12,17 @@ const Airfield& validated(const Airfield& a) {
   return a;
 }
 
+// The navaids off the air: every receiver flag clear (the values are kept, as a receiver's are).
+void clear_navaid_flags(AvionicsInputs& in) {
+  in.mls.azimuth_valid = false;
+  in.mls.elevation_valid.fill(false);
+  in.mls.dme_valid = false;
+  in.tacan.bearing_valid = false;
+  in.tacan.range_valid = false;
+  in.ils.localizer_valid = false;
+  in.ils.glideslope_valid = false;
+}
+
 }  // namespace
 
 Environment::Environment(const EnvironmentConfig& c)
@@ -19,7 +30,9 @@ Environment::Environment(const EnvironmentConfig& c)
       windc_(c.wind, c.turbulence, c.airfield.runway_heading_mag_rad, c.seed),
       mls_(c.airfield.mls, c.mls, c.seed),
       tacan_(c.airfield.tacan, c.airfield.runway_heading_mag_rad, c.tacan, c.seed),
-      sensors_(c.sensors, c.airfield.runway_heading_mag_rad, c.seed) {}
+      ils_(c.airfield.ils, c.ils ? *c.ils : IlsErrors::of_category(IlsCategory::one, c.airfield.ils), c.seed),
+      sensors_(c.sensors, c.airfield.runway_heading_mag_rad, c.seed),
+      navaid_outage_(c.navaid_outage) {}
 
 const Eigen::Matrix3d& Environment::runway_to_body(const Eigen::Vector3d& euler) {
   if (euler != euler_) {  // never equal to the initial NaNs
@@ -39,7 +52,9 @@ AvionicsInputs Environment::avionics_inputs(const Kinematics& k, double dt_s) {
   AvionicsInputs in;
   in.mls = mls_.generate(k.position_ft, dt_s);
   in.tacan = tacan_.generate(k.position_ft, dt_s);
+  in.ils = ils_.generate(k.position_ft, dt_s);
   in.sensors = sensors_.measure(k, runway_to_body(k.euler_rad).transpose(), dt_s);
+  if (navaid_outage_ && navaid_outage_->covers(k.time_s)) clear_navaid_flags(in);
   return in;
 }
 

@@ -4,8 +4,10 @@
 // the sensor side of UTIL2/INPUT, once per 50 ms cycle). Per-call work is allocation-free.
 
 #include <limits>
+#include <optional>
 
 #include "aircraft/environment/airfield.hpp"
+#include "aircraft/environment/ils.hpp"
 #include "aircraft/environment/mls.hpp"
 #include "aircraft/environment/sensors.hpp"
 #include "aircraft/environment/tacan.hpp"
@@ -15,6 +17,14 @@
 
 namespace sharp::aircraft::environment {
 
+// A loss of every navaid (MLS, TACAN, ILS) from start_s to end_s of the flight's time: the stations
+// off the air, so the receivers' flags drop while their noise streams run on (docs/navigation.md,
+// "Dead reckoning"). nav-wind.
+struct NavaidOutage {
+  double start_s = 0, end_s = 0;
+  bool covers(double time_s) const { return time_s >= start_s && time_s < end_s; }
+};
+
 struct EnvironmentConfig {
   random::Seed seed;
   Airfield airfield = stoland_airfield();
@@ -22,13 +32,16 @@ struct EnvironmentConfig {
   TurbulenceConfig turbulence;   // ITURB; off by default
   MlsErrors mls = MlsErrors::reconstructed();
   TacanErrors tacan;
+  std::optional<IlsErrors> ils;  // empty: CAT I on the airfield's ILS (IlsErrors::of_category)
   SensorErrors sensors;          // exact by default
+  std::optional<NavaidOutage> navaid_outage;  // none by default
 };
 
 // What the 8400 side hands the avionics each cycle.
 struct AvionicsInputs {
   MlsSignals mls;
   TacanSignals tacan;
+  IlsSignals ils;
   SensorOutputs sensors;
 };
 
@@ -54,7 +67,9 @@ class Environment {
   Windc windc_;
   Navmls mls_;
   Vortc tacan_;
+  Vhfils ils_;
   Sensors sensors_;
+  std::optional<NavaidOutage> navaid_outage_;
 };
 
 }  // namespace sharp::aircraft::environment

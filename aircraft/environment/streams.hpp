@@ -22,6 +22,8 @@ inline constexpr random::StreamId kMlsEl2 = stream_id("mls.elevation", 2);
 inline constexpr random::StreamId kMlsEl3 = stream_id("mls.elevation", 3);
 inline constexpr random::StreamId kTacanBearing = stream_id("tacan.bearing");
 inline constexpr random::StreamId kTacanRange = stream_id("tacan.range");
+inline constexpr random::StreamId kIlsLocalizer = stream_id("ils.localizer");
+inline constexpr random::StreamId kIlsGlideslope = stream_id("ils.glideslope");
 // Sensor channels: accelerometers x, y, z (0-2), attitude phi, theta, psi (3-5), body rates p, q, r
 // (6-8), heading (9), radar altitude (10).
 inline constexpr int kSensorChannels = 11;
@@ -31,11 +33,12 @@ inline constexpr random::StreamId sensor(int channel) {
 
 namespace detail {
 constexpr bool all_distinct() {
-  std::array<std::uint64_t, 10 + kSensorChannels> ids{
+  constexpr std::size_t kNamed = 12;
+  std::array<std::uint64_t, kNamed + kSensorChannels> ids{
       kTurbulenceU.value, kTurbulenceV.value, kTurbulenceW.value, kTurbulenceP.value,
       kMlsAzimuth.value,  kMlsDme.value,      kMlsEl2.value,      kMlsEl3.value,
-      kTacanBearing.value, kTacanRange.value};
-  for (int i = 0; i < kSensorChannels; ++i) ids[static_cast<std::size_t>(10 + i)] = sensor(i).value;
+      kTacanBearing.value, kTacanRange.value, kIlsLocalizer.value, kIlsGlideslope.value};
+  for (int i = 0; i < kSensorChannels; ++i) ids[kNamed + static_cast<std::size_t>(i)] = sensor(i).value;
   std::sort(ids.begin(), ids.end());
   return std::adjacent_find(ids.begin(), ids.end()) == ids.end();
 }

@@ -124,3 +124,38 @@ TEST_CASE("non-finite aircraft states and bad steps are clear errors") {
   bad.airfield.mls.azimuth.coverage.range_max_ft = 0;
   CHECK_THROWS_AS(Environment(bad), sharp::Error);
 }
+
+// nav-wind: a navaid outage clears every receiver flag over its window, and only there; the values and
+// the noise streams run on, so the signals after it are those of a flight without it.
+TEST_CASE("a navaid outage clears the MLS, TACAN and ILS flags over its window only") {
+  EnvironmentConfig lost = stormy(Seed{5});
+  lost.navaid_outage = NavaidOutage{1.0, 2.0};
+  Environment with(lost), without(stormy(Seed{5}));
+  int cleared = 0;
+  for (int n = 0; n < 60; ++n) {
+    const double t = 0.05 * n;
+    const AvionicsInputs a = with.avionics_inputs(on_glide_path(t), 0.05);
+    const AvionicsInputs b = without.avionics_inputs(on_glide_path(t), 0.05);
+    INFO("t " << t);
+    REQUIRE(b.mls.azimuth_valid);
+    CHECK(a.mls.azimuth_rad == b.mls.azimuth_rad);
+    CHECK(a.tacan.range_ft == b.tacan.range_ft);
+    const bool out = t >= 1.0 - 1e-9 && t < 2.0 - 1e-9;
+    if (!out) {
+      CHECK(a.mls.azimuth_valid == b.mls.azimuth_valid);
+      CHECK(a.mls.dme_valid == b.mls.dme_valid);
+      CHECK(a.tacan.bearing_valid == b.tacan.bearing_valid);
+      CHECK(a.ils.localizer_valid == b.ils.localizer_valid);
+      continue;
+    }
+    ++cleared;
+    CHECK_FALSE(a.mls.azimuth_valid);
+    CHECK_FALSE(a.mls.dme_valid);
+    CHECK_FALSE(a.mls.elevation_valid[kEl2]);
+    CHECK_FALSE(a.tacan.bearing_valid);
+    CHECK_FALSE(a.tacan.range_valid);
+    CHECK_FALSE(a.ils.localizer_valid);
+    CHECK_FALSE(a.ils.glideslope_valid);
+  }
+  CHECK(cleared == 20);
+}

@@ -149,3 +149,29 @@ TEST_CASE("forms are spelled float, fixed and 1819", "[scenario]") {
   CHECK(form_name(Form::fixed) == "fixed");
   CHECK_THROWS_WITH(parse_form("asm"), Catch::Contains("the forms are float, fixed and 1819"));
 }
+
+// nav-wind: the wind's direction and the loss of every navaid (docs/navigation.md, "Dead reckoning").
+TEST_CASE("a navaid outage and the wind's direction are read, checked and written back", "[scenario]") {
+  const Scenario s = parse_scenario(std::string(kMinimal) + R"toml(
+[environment]
+wind_kt = 15
+wind_from_deg = 30
+navaid_outage_s = [180.0, 240.5]
+)toml",
+                                    "dr.toml");
+  CHECK(s.environment.wind_from_deg == 30);
+  REQUIRE(s.environment.navaid_outage_s);
+  CHECK((*s.environment.navaid_outage_s)[0] == 180);
+  CHECK((*s.environment.navaid_outage_s)[1] == 240.5);
+  const Scenario back = parse_scenario(write_scenario(s), "back.toml");
+  CHECK(back.environment.wind_from_deg == 30);
+  REQUIRE(back.environment.navaid_outage_s);
+  CHECK(*back.environment.navaid_outage_s == *s.environment.navaid_outage_s);
+  CHECK_FALSE(parse_scenario(kMinimal, "none.toml").environment.navaid_outage_s);
+  CHECK(fault(std::string(kMinimal) + "[environment]\nnavaid_outage_s = [240.0, 180.0]\n").find(
+            "s.toml:8:19: 'navaid_outage_s' is [start, end] with 0 <= start < end") != std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[environment]\nnavaid_outage_s = 60\n").find(
+            "s.toml:8:19: 'navaid_outage_s' is [start, end], in seconds of operate") != std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[environment]\nnavaid_outage_s = [10, \"x\"]\n").find(
+            "s.toml:8:24: 'navaid_outage_s' must be a number") != std::string::npos);
+}

@@ -20,6 +20,7 @@ InterfaceSignals level_flight() {
   s.aircraft.x_ft = -30000;
   s.aircraft.height_ft = 2160;
   s.aircraft.calibrated_airspeed_kt = 69.8;
+  s.aircraft.true_airspeed_kt = 72.1;  // nav-wind: ITAS
   s.aircraft.climb_rate_fps = -0.5;
   s.aircraft.ground_speed_fps = 117.8;
   s.sensors.euler_rad = {0.0, aircraft::rad(-3.95), 0.0};
@@ -44,6 +45,7 @@ TEST_CASE("UTIL2 writes the B-1 cells at their scales", "[util2]") {
   CHECK(avionics.word(stl::ICAS.number).value() == 6980);     // INPUT's pickups: 100 per kt
   CHECK(avionics.word(stl::IHDTCM.number).value() == -50);    // 100 per ft/s
   CHECK(avionics.word(stl::IVGND.number).value() == 11780);
+  CHECK(avionics.word(stl::ITAS.number).value() == 7210);  // nav-wind: the true airspeed, 100 per kt
   CHECK(avionics.overflows().empty());
   const auto names = [](const std::vector<Util2::Channel>& c) {
     std::vector<std::string> n;
@@ -51,7 +53,9 @@ TEST_CASE("UTIL2 writes the B-1 cells at their scales", "[util2]") {
     return n;
   };
   CHECK(names(util2.outputs()) == std::vector<std::string>{"IDELCS", "IDLACS", "IDLRCS", "IDLTQC", "IDLFCS"});
-  CHECK(util2.inputs().size() == 24);
+  // B-1 and INPUT's 24, ITAS (nav-wind), the ILS's 4 (nav-ils), the MLS, TACAN and radar altimeter's 12
+  // (nav-filter).
+  CHECK(util2.inputs().size() == 41);
 }
 
 TEST_CASE("the flaps follow IDLFCS only when the scenario couples them to the avionics", "[util2]") {
@@ -93,4 +97,40 @@ TEST_CASE("a signal beyond the word saturates and is recorded", "[util2]") {
   REQUIRE(records.size() == 1);
   CHECK(records[0].source == "interface");
   CHECK(records[0].cell == "IXCG");
+}
+
+// nav-filter: the MLS and TACAN receivers and the radar altimeter reach their cells every frame, the
+// receivers' own flags as discretes (IDS12/IDS13 set when NOT valid, B-3), through the delay line.
+TEST_CASE("UTIL2 delivers the MLS, TACAN and radar altimeter signals", "[util2]") {
+  Avionics avionics(stoland::program(), Configuration::uniform(Form::fixed), nullptr);
+  Util2 util2(stl::table(), {.delay_in_frames = 1});
+  InterfaceSignals s = level_flight();
+  s.mls.azimuth_rad = aircraft::rad(-1.5);
+  s.mls.azimuth_valid = true;
+  s.mls.elevation_rad[aircraft::environment::kEl2] = aircraft::rad(6.25);
+  s.mls.elevation_valid[aircraft::environment::kEl2] = true;
+  s.mls.dme_ft = 33152;
+  s.mls.dme_valid = false;
+  s.tacan.bearing_rad = aircraft::rad(270.5);
+  s.tacan.range_ft = 40000;
+  s.tacan.bearing_valid = true;
+  s.tacan.range_valid = false;
+  s.sensors.radar_altitude_ft = 85.25;
+  s.sensors.radar_altitude_valid = true;
+  util2.send(level_flight(), avionics);
+  util2.send(s, avionics);
+  CHECK(avionics.word(stl::IAZVAL.number).value() == 0);  // last frame's receivers: nothing valid
+  util2.send(s, avionics);
+  CHECK(avionics.word(stl::IAZMLS.number).value() == -540);  // 360 per deg
+  CHECK(avionics.word(stl::IELMLS.number).value() == 2250);
+  CHECK(avionics.word(stl::IDMMLS.number).value() == 8288);  // 1/4 per ft
+  CHECK(avionics.word(stl::IAZVAL.number).value() == -1);
+  CHECK(avionics.word(stl::IELVAL.number).value() == -1);
+  CHECK(avionics.word(stl::IDMVAL.number).value() == 0);
+  CHECK(avionics.word(stl::ITCBRG.number).value() == 97380);
+  CHECK(avionics.word(stl::ITCRNG.number).value() == 10000);
+  CHECK(avionics.word(stl::IDS12.number).value() == 0);   // bearing valid
+  CHECK(avionics.word(stl::IDS13.number).value() == -1);  // range not valid
+  CHECK(avionics.word(stl::IRDALT.number).value() == 341);  // 4 per ft
+  CHECK(avionics.word(stl::IRDVAL.number).value() == -1);
 }

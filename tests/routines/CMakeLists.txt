@@ -1,4 +1,8 @@
 sharp_test(test_routines fixture.cpp equivalence.cpp behaviour.cpp executive.cpp modes.cpp lateral.cpp speed.cpp vertical.cpp navigation.cpp
+           ils.cpp
+           wind.cpp dead_reckoning.cpp
+           navfilter.cpp
+           navigation_loop.cpp
            # sharp new-routine: tests above this line (docs/new-routine.md)
            LIBS sharp_program sharp_asm sharp_emu fmt::fmt)
 target_include_directories(test_routines PRIVATE ${PROJECT_SOURCE_DIR})

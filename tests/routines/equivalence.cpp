@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "fixed/fixed.hpp"
+#include "harness/cells.hpp"
 #include "tests/routines/fixture.hpp"
 
 using namespace sharp;
@@ -37,8 +39,9 @@ double tolerance_lsb(std::string_view routine) {
 double tolerance_lsb(const harness::RoutineSpec& r, int cell) {
   double lsb = tolerance_lsb(r.name);
   for (const harness::Tolerance& t : r.tolerances) {
-    const common::CellSpec* named = program().block->find(t.cell);
-    if (named && named->cell == cell) lsb = std::max(lsb, t.lsb);
+    // As the harness reads it (an array's element as "IDCBR(5)"; nav-filter).
+    const std::optional<int> named = harness::find_cell(*program().block, t.cell);
+    if (named && *named == cell) lsb = std::max(lsb, t.lsb);
   }
   return lsb;
 }

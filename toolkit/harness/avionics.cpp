@@ -47,13 +47,6 @@ void TimeStats::add(double us, std::uint64_t frame) {
   sum_us += us;
 }
 
-Form Configuration::form_of(std::string_view routine) const {
-  const auto it = forms.find(routine);
-  return it == forms.end() ? default_form : it->second;
-}
-
-Configuration Configuration::uniform(Form form) { return {std::string(form_name(form)), form, {}}; }
-
 std::shared_ptr<const EmulatedProgram> assemble(const Program& program, const isa::MachineConfig& machine) {
   assembler::Options options;
   options.machine = machine;

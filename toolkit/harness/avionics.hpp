@@ -22,25 +22,14 @@
 
 #include "emu/machine.hpp"
 #include "fixed/trace.hpp"
+#include "harness/configuration.hpp"
 #include "harness/routine.hpp"
 #include "image/image.hpp"
 #include "isa/machine.hpp"
 
 namespace sharp::harness {
 
-// Which forms each routine runs in: a default and per-routine choices.
-struct Configuration {
-  std::string name;
-  Form default_form = Form::fixed;
-  std::map<std::string, Form, std::less<>> forms;
-
-  Form form_of(std::string_view routine) const;
-  static Configuration uniform(Form form);  // named after the form: "float", "fixed", "1819"
-};
-
-// NEWFI instrumentation: `record` runs the fixed forms under fixed::recording (overflow records,
-// ranges, 1819A operation counts); `off` under fixed::untraced (the speed of plain integer code).
-enum class Tracing : std::uint8_t { off, record };
+// Configuration (which form each routine runs in) and Tracing: harness/configuration.hpp.
 
 // One overflow, from whichever form saw it.
 struct OverflowRecord {

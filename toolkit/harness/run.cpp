@@ -9,6 +9,7 @@
 #include "aircraft/units.hpp"
 #include "common/common_block.hpp"
 #include "harness/cells.hpp"
+#include "harness/util2.hpp"  // Util2, InterfaceSignals: run.cpp uses them itself
 #include "support/error.hpp"
 
 namespace sharp::harness {
@@ -38,8 +39,11 @@ env::EnvironmentConfig environment_config(const Scenario& s) {
   env::EnvironmentConfig c;
   c.seed = random::Seed{s.seed};
   if (s.environment.wind_kt > 0)
-    c.wind = env::WindConfig::altitude_variable(env::stoland_wind(s.environment.wind_kt * aircraft::kFpsPerKt));
+    c.wind = env::WindConfig::altitude_variable(env::stoland_wind(s.environment.wind_kt * aircraft::kFpsPerKt,
+                                                                  s.environment.wind_from_deg / aircraft::kDegPerRad));
+  if (const auto& w = s.environment.navaid_outage_s) c.navaid_outage = env::NavaidOutage{(*w)[0], (*w)[1]};
   if (s.environment.turbulence) c.turbulence = env::TurbulenceConfig::mil_f_8785c(*s.environment.turbulence);
+  apply_errors(s.environment.errors, c);
   return c;
 }
 
@@ -82,6 +86,7 @@ class Flight {
     aircraft_.loop3(flown);
     aircraft_.loop2(flown, first);
     aircraft_.loop2(flown, environment_.air_motion(aircraft_.kinematics(), kLoop2Seconds));
+    for (Station& s : stations_) s.run->touchdown = aircraft_.state().touchdown;
     return !ended(terminate_cell);
   }
 
@@ -97,7 +102,11 @@ class Flight {
     InterfaceSignals signals;
     const aircraft::Kinematics k = aircraft_.kinematics();
     signals.aircraft = aircraft_.signals();
-    signals.sensors = environment_.avionics_inputs(k, kCycleSeconds).sensors;
+    const env::AvionicsInputs inputs = environment_.avionics_inputs(k, kCycleSeconds);
+    signals.sensors = inputs.sensors;
+    signals.ils = inputs.ils;  // nav-ils
+    signals.mls = inputs.mls;      // nav-filter
+    signals.tacan = inputs.tacan;  // nav-filter
     signals.operate = operate;
     for (Station& s : stations_) {
       s.util2.send(signals, *s.run->avionics);
@@ -113,6 +122,24 @@ class Flight {
       why = "the avionics set the touchdown cut-off";
     if (why.empty()) return false;
     for (Station& s : stations_) s.run->stop = fmt::format("{} at {:.2f} s", why, aircraft_.state().time_s);
+    // Nose down, the mains are still a few tenths of a foot up when the CG reaches the level-contact
+    // stop height: the run's touchdown is then the stop.
+    if (aircraft_.stop_height_reached() && !aircraft_.state().touchdown.occurred) {
+      const aircraft::Kinematics k = aircraft_.kinematics();
+      aircraft::TouchdownRecord t;
+      t.occurred = true;
+      t.time_s = k.time_s;
+      t.sink_rate_fps = k.velocity_fps.z();
+      t.x_ft = k.position_ft.x();
+      t.y_ft = k.position_ft.y();
+      t.airspeed_fps = aircraft_.evaluation().air_velocity_body.norm();
+      t.theta_rad = k.euler_rad.y();
+      t.phi_rad = k.euler_rad.x();
+      for (Station& s : stations_) {
+        s.run->touchdown = t;
+        s.run->touchdown_at_stop = true;
+      }
+    }
     return true;
   }
 

@@ -38,6 +38,10 @@ struct ConfigRun {
   std::vector<double> cells;        // frames x RunResult::cells, physical units
   std::vector<std::uint32_t> bits;  // frames x RunResult::cells, the words' patterns
   std::string stop;                 // why it stopped before the scenario's end, if it did
+  // The main wheels' first contact in its flight; or, when the flight ended at its stop height (IZ,
+  // the report's touchdown cut-off) before any contact, where and how fast it sank there.
+  aircraft::TouchdownRecord touchdown;
+  bool touchdown_at_stop = false;
   double at(std::size_t frame, std::size_t column, std::size_t columns) const {
     return cells[frame * columns + column];
   }

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "harness/navaid_errors_toml.hpp"
 #include "support/error.hpp"
 
 namespace sharp::harness {
@@ -124,9 +125,19 @@ void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& tri
   r.boolean(t, "gear_down", trim.gear_down);
 }
 
+// [start, end] in seconds of operate, 0 <= start < end.
+std::array<double, 2> read_window(const Reader& r, const toml::node& n, std::string_view key) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 2) r.fail(n, fmt::format("'{}' is [start, end], in seconds of operate", key));
+  const double start = r.number(*a->get(0), key), end = r.number(*a->get(1), key);
+  if (start < 0 || end <= start) r.fail(n, fmt::format("'{}' is [start, end] with 0 <= start < end", key));
+  return {start, end};
+}
+
 void read_environment(const Reader& r, const toml::table& t, EnvironmentChoice& e) {
   using aircraft::environment::TurbulenceSeverity;
-  r.keys(t, {"turbulence", "wind_kt"}, "[environment]");
+  r.keys(t, {"turbulence", "wind_kt", "wind_from_deg", "navaid_outage_s", "mls", "tacan", "sensors", "ils"},
+         "[environment]");
   if (const auto s = r.string(t, "turbulence")) {
     if (*s == "none") e.turbulence.reset();
     else if (*s == "light") e.turbulence = TurbulenceSeverity::light;
@@ -136,6 +147,9 @@ void read_environment(const Reader& r, const toml::table& t, EnvironmentChoice& 
   }
   r.number(t, "wind_kt", e.wind_kt);
   if (e.wind_kt < 0) r.fail(*t.get("wind_kt"), "wind_kt is a speed, 0 or more");
+  r.number(t, "wind_from_deg", e.wind_from_deg);
+  if (const toml::node* n = t.get("navaid_outage_s")) e.navaid_outage_s = read_window(r, *n, "navaid_outage_s");
+  read_errors(t, e.errors);
 }
 
 void read_interface(const Reader& r, const toml::table& t, InterfaceConfig& c) {
@@ -436,6 +450,10 @@ std::string write_scenario(const Scenario& s) {
   out += fmt::format("turbulence = {}\nwind_kt = {}\n",
                      toml_string(s.environment.turbulence ? kSeverity.at(static_cast<std::size_t>(*s.environment.turbulence)) : "none"),
                      number_text(s.environment.wind_kt));
+  if (s.environment.wind_from_deg != 0) out += fmt::format("wind_from_deg = {}\n", number_text(s.environment.wind_from_deg));
+  if (const auto& w = s.environment.navaid_outage_s)
+    out += fmt::format("navaid_outage_s = [{}, {}]\n", number_text((*w)[0]), number_text((*w)[1]));
+  out += write_errors(s.environment.errors);
   out += fmt::format("\n[interface]\ndelay_in_frames = {}\ndelay_out_frames = {}\nflaps = {}\n", s.interface.delay_in_frames,
                      s.interface.delay_out_frames, toml_string(s.interface.flaps == FlapCommand::held ? "held" : "avionics"));
   if (!s.cells.empty()) {
@@ -450,8 +468,14 @@ std::string write_scenario(const Scenario& s) {
     else out += fmt::format("time_s = {}\n", number_text(e.time_s));
     out += fmt::format("set = {}\n", cell_table(e.set));
   }
-  out += "\n[configs]\n";
-  for (const Configuration& c : s.configs) {
+  // The reader's default configurations (float, fixed, 1819) are left to it: a [configs] table reads
+  // back in name order, which would put 1819 first (found by tests/fuzz).
+  const bool defaults = s.configs.size() == kForms.size() &&
+                        std::equal(s.configs.begin(), s.configs.end(), kForms.begin(), [](const Configuration& c, Form f) {
+                          return c.name == form_name(f) && c.default_form == f && c.forms.empty();
+                        });
+  if (!defaults) out += "\n[configs]\n";
+  for (const Configuration& c : defaults ? std::vector<Configuration>{} : s.configs) {
     std::string forms = fmt::format("default = {}", toml_string(form_name(c.default_form)));
     for (const auto& [routine, form] : c.forms) forms += fmt::format(", {} = {}", toml_string(routine), toml_string(form_name(form)));
     out += fmt::format("{} = {{ {} }}\n", toml_string(c.name), forms);

@@ -2,6 +2,7 @@
 // A closed-loop scenario (docs/scenarios.md): initial condition and trim, environment, interface,
 // STL cell values, timed events, the configurations to run, how to compare them and with what
 // tolerances. Read from TOML; every fault names file:line:column.
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
@@ -11,8 +12,8 @@
 
 #include "aircraft/core/trim.hpp"
 #include "aircraft/environment/turbulence.hpp"
-#include "harness/avionics.hpp"
-#include "harness/util2.hpp"
+#include "harness/configuration.hpp"  // not avionics.hpp: the reader builds alone (tests/fuzz)
+#include "harness/navaid_errors.hpp"
 #include "support/error.hpp"
 
 namespace sharp::harness {
@@ -47,6 +48,9 @@ struct Tolerances {
 struct EnvironmentChoice {
   std::optional<aircraft::environment::TurbulenceSeverity> turbulence;  // none by default
   double wind_kt = 0;  // the STOLAND altitude-variable wind, its speed at 20 ft
+  double wind_from_deg = 0;  // its direction at the surface, coming from, from magnetic north (nav-wind)
+  std::optional<std::array<double, 2>> navaid_outage_s;  // every navaid lost over [start, end) of operate (nav-wind)
+  NavaidErrors errors;  // [environment.mls], [environment.tacan], [environment.sensors]
 };
 
 // What `sharp run` prints and writes (docs/decks.md): the deck's PRNT n, MESG, DYNC and the trim

@@ -44,7 +44,7 @@ struct ChannelSpec {
 };
 
 // Appendix B-1, "Parameters Transferred from A/C Model (8400) to 1819A", in this order.
-constexpr std::array<ChannelSpec, 24> kInputs{{
+constexpr std::array<ChannelSpec, 41> kInputs{{
     {"IACCXB", "ft/s^2"}, {"IACCYB", "ft/s^2"}, {"IACCZB", "ft/s^2"}, {"ITHETA", "deg"},
     {"IPSI", "deg"},      {"IPHI", "deg"},      {"IDLFLP", "deg"},    {"ITHRTE", "deg/s"},
     {"ITHDOT", "rad/s"},  {"IPHDOT", "rad/s"},  {"IPSDOT", "rad/s"},  {"IPSIA", "deg"},
@@ -53,6 +53,14 @@ constexpr std::array<ChannelSpec, 24> kInputs{{
     {"IMODE", "discrete"},
     // INPUT's pickups from BASIC (docs/harness.md, "UTIL2").
     {"ICAS", "kt"},       {"IHDTCM", "ft/s"},   {"IVGND", "ft/s"},
+    {"ITAS", "kt"},  // B-1 "other parameters": the true airspeed (nav-wind's AIRACC)
+    // The ILS receivers (nav-ils; docs/navigation.md, "ILS"): DDMs and flags.
+    {"ILOCDM", "1"},      {"IGSDM", "1"},       {"ILOCVL", "discrete"}, {"IGSVL", "discrete"},
+    // The MLS and TACAN receivers and the radar altimeter (nav-filter; docs/navigation.md, "UTIL2's
+    // navaid pickups"): the receivers' own validity flags, IDS12/IDS13 set when NOT valid (B-3).
+    {"IAZMLS", "rad"},    {"IELMLS", "rad"},    {"IDMMLS", "ft"},     {"IAZVAL", "discrete"},
+    {"IELVAL", "discrete"}, {"IDMVAL", "discrete"}, {"ITCBRG", "rad"}, {"ITCRNG", "ft"},
+    {"IDS12", "discrete"}, {"IDS13", "discrete"}, {"IRDALT", "ft"},   {"IRDVAL", "discrete"},
 }};
 
 // "Parameters Transferred from 1819A to A/C Model (8400)", and the flap command.
@@ -129,6 +137,23 @@ void Util2::send(const InterfaceSignals& s, Avionics& avionics) {
       a.calibrated_airspeed_kt,
       a.climb_rate_fps,
       a.ground_speed_fps,
+      a.true_airspeed_kt,
+      s.ils.localizer_ddm,
+      s.ils.glideslope_ddm,
+      discrete(s.ils.localizer_valid),
+      discrete(s.ils.glideslope_valid),
+      s.mls.azimuth_rad,
+      s.mls.elevation_rad[aircraft::environment::kEl2],
+      s.mls.dme_ft,
+      discrete(s.mls.azimuth_valid),
+      discrete(s.mls.elevation_valid[aircraft::environment::kEl2]),
+      discrete(s.mls.dme_valid),
+      s.tacan.bearing_rad,
+      s.tacan.range_ft,
+      discrete(!s.tacan.bearing_valid),
+      discrete(!s.tacan.range_valid),
+      sensed.radar_altitude_ft,
+      discrete(sensed.radar_altitude_valid),
   };
   std::array<double, kInputs.size()> scaled;
   for (std::size_t i = 0; i < raw.size(); ++i) scaled[i] = raw[i] * inputs_[i].factor;

@@ -13,26 +13,25 @@
 #include <vector>
 
 #include "aircraft/core/aircraft.hpp"
+#include "aircraft/environment/ils.hpp"
+#include "aircraft/environment/mls.hpp"
+#include "aircraft/environment/tacan.hpp"
 #include "aircraft/environment/sensors.hpp"
 #include "harness/avionics.hpp"
+#include "harness/configuration.hpp"
 
 namespace sharp::harness {
 
-// Who commands the flaps: the scenario's trim setting, held (the report's runs), or the avionics'
-// flap routine through IDLFCS.
-enum class FlapCommand : std::uint8_t { held, avionics };
-
-struct InterfaceConfig {
-  int delay_in_frames = 0;   // 8400 -> 1819A
-  int delay_out_frames = 0;  // 1819A -> 8400
-  FlapCommand flaps = FlapCommand::held;
-};
+// FlapCommand and InterfaceConfig, what a scenario says of the interface: harness/configuration.hpp.
 
 // What UTIL2 reads each frame: the aircraft's signals and, where the environment has sensors, what
 // they measure.
 struct InterfaceSignals {
   aircraft::AvionicsSignals aircraft;
   aircraft::environment::SensorOutputs sensors;
+  aircraft::environment::IlsSignals ils;  // nav-ils: the ILS receivers (ILOCDM, IGSDM, ILOCVL, IGSVL)
+  aircraft::environment::MlsSignals mls;      // nav-filter: IAZMLS IELMLS IDMMLS and their flags
+  aircraft::environment::TacanSignals tacan;  // nav-filter: ITCBRG ITCRNG, IDS12 IDS13
   bool operate = false;  // IMODE: IC (< 0) or operate (> 0)
 };
 
