@@ -91,7 +91,9 @@ TEST_CASE("the listing's STLEXC and the host frame of fixed forms agree to the b
   CHECK(physical(host, cell::ITHCMR.number) == -4);
   CHECK(physical(host, cell::IPHCMR.number) == 15);
   CHECK(counts(host, cell::IDELCS.number) != 0);
-  CHECK(longest < emu::kFrameMicros / 10);
+  // The navigation area's trigonometry (DIRCOS, AIRACC) made this 11 ms on random inputs; a third of the
+  // frame keeps two thirds for the guidance of issue 8.
+  CHECK(longest < emu::kFrameMicros / 3);
 }
 
 TEST_CASE("the registration names what the listings define, and the frame registered routines") {

@@ -109,8 +109,8 @@ TEST_CASE("new-routine writes the three forms and registers them at the markers"
 TEST_CASE("a second routine takes the next slot and the next cells, and may follow the first", "[scaffold]") {
   const Tree tree;
   REQUIRE(tree.run(kSmooth).exit_code == 0);
-  // 1510: in the gap no area claims (docs/stl.md), so the explicit number is free.
-  const auto r = tree.run("GAIN2 --after SMOOTH --cell IG2OUT:output:1:discrete --first-cell 1510");
+  // 1460: in a gap no area claims, so the explicit number is free.
+  const auto r = tree.run("GAIN2 --after SMOOTH --cell IG2OUT:output:1:discrete --first-cell 1460");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   // The next free slot below the first routine's, which is taken now.
@@ -118,7 +118,7 @@ TEST_CASE("a second routine takes the next slot and the next cells, and may foll
   CHECK(second < first);
   CHECK(second % 0100 == 0);
   CHECK(contains(tree.read("avionics-1819/gain2.s"), "         STRZ'G2OUT\n"));  // no input of its scale: +0
-  CHECK(contains(tree.read("avionics-fixed/stl_user_cells.def"), "STL_CELL(IG2OUT, G2OUT, 1510, 1, 1, discrete,"));
+  CHECK(contains(tree.read("avionics-fixed/stl_user_cells.def"), "STL_CELL(IG2OUT, G2OUT, 1460, 1, 1, discrete,"));
   const std::string executive = tree.read("avionics-1819/stlexc.s");
   const std::size_t smooth = executive.find("         RJP'SMOOTH ");
   REQUIRE(smooth != std::string::npos);
