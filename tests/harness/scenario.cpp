@@ -175,3 +175,28 @@ navaid_outage_s = [180.0, 240.5]
   CHECK(fault(std::string(kMinimal) + "[environment]\nnavaid_outage_s = [10, \"x\"]\n").find(
             "s.toml:8:24: 'navaid_outage_s' must be a number") != std::string::npos);
 }
+
+TEST_CASE("a configuration's own cells are read, checked and written back", "[scenario]") {
+  const Scenario s = parse_scenario(std::string(kMinimal) + R"toml(
+[configs]
+mls = "fixed"
+ils = { default = "fixed", VHFILS = "1819", stl = { IILSSL = -1, "IZG(5)" = 2.5 } }
+)toml",
+                                    "concept.toml");
+  REQUIRE(s.configs.size() == 2);
+  const Configuration& ils = s.configs[0];  // toml++ gives the keys in name order
+  CHECK(ils.name == "ils");
+  CHECK(ils.form_of("VHFILS") == Form::emulated);
+  REQUIRE(ils.cells.size() == 2);
+  CHECK(ils.cells[0].cell == "IILSSL");
+  CHECK(ils.cells[0].value == -1);
+  CHECK(ils.cells[0].pos.line == 10);
+  CHECK(s.configs[1].cells.empty());
+  const Scenario back = parse_scenario(write_scenario(s), "back.toml");
+  REQUIRE(back.configs.size() == 2);
+  REQUIRE(back.configs[0].cells.size() == 2);
+  CHECK(back.configs[0].cells[1].cell == "IZG(5)");
+  CHECK(back.configs[0].cells[1].value == 2.5);
+  CHECK(fault(std::string(kMinimal) + "[configs]\nils = { default = \"fixed\", stl = { IILSSL = \"on\" } }\n")
+            .find("s.toml:8:45:") != std::string::npos);
+}

@@ -267,3 +267,27 @@ TEST_CASE("statistics at positions along x: the arrival time, and values where t
   CHECK_THAT(mc::statistics_table(s), Catch::Contains("150 ft"));
 }
 
+
+TEST_CASE("a concept comparison: configurations that differ in their own cells fly identical conditions",
+          "[montecarlo][campaign]") {
+  // base and same differ only in a cell set to the value the scenario already gives it; soft halves
+  // the pitch attitude gain (IKTHT: BLOCK DATA 3 deg of elevator per deg).
+  std::string text = kScenario;
+  const std::string configs = "[configs]\nfloat = \"float\"\nfixed = \"fixed\"\n";
+  text.replace(text.find(configs), configs.size(),
+               "[configs]\nbase = \"fixed\"\nsame = { default = \"fixed\", stl = { IDS07 = -1 } }\n"
+               "soft = { default = \"fixed\", stl = { IKTHT = 1.5 } }\n");
+  mc::Campaign c = mc::parse_campaign(text, "concept.toml", sharp::stoland::program());
+  c.spec.runs = 12;
+  const mc::Statistics s = serial(c);
+  double same_spread = 0, soft_spread = 0;
+  for (const mc::Cell& cell : s.cells()) {
+    if (!cell.difference || cell.quantity != "theta" || !cell.point || *cell.point == 0) continue;
+    const auto e = cell.exact().state();
+    const double spread = std::max(std::abs(e.min), std::abs(e.max));
+    if (cell.config == "same-base") same_spread = std::max(same_spread, spread);
+    if (cell.config == "soft-base") soft_spread = std::max(soft_spread, spread);
+  }
+  CHECK(same_spread == 0);  // the same conditions, run by run
+  CHECK(soft_spread > 0);   // the variant changes the flight
+}

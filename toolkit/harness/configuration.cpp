@@ -7,6 +7,6 @@ Form Configuration::form_of(std::string_view routine) const {
   return it == forms.end() ? default_form : it->second;
 }
 
-Configuration Configuration::uniform(Form form) { return {std::string(form_name(form)), form, {}}; }
+Configuration Configuration::uniform(Form form) { return {std::string(form_name(form)), form, {}, {}}; }
 
 }  // namespace sharp::harness

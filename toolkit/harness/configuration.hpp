@@ -9,15 +9,27 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
 #include "harness/form.hpp"
+#include "support/error.hpp"
 
 namespace sharp::harness {
 
-// Which forms each routine runs in: a default and per-routine choices.
+struct CellValue {
+  std::string cell;  // an STL cell name, or ARRAY(i)
+  double value = 0;  // physical units
+  SourcePos pos;     // where the scenario says it
+};
+
+// Which forms each routine runs in: a default and per-routine choices; and the STL cells this
+// configuration alone sets, after the scenario's [stl] (a concept variant: MLS against ILS, two gain
+// sets, flown on identical conditions).
 struct Configuration {
   std::string name;
   Form default_form = Form::fixed;
   std::map<std::string, Form, std::less<>> forms;
+  std::vector<CellValue> cells;
 
   Form form_of(std::string_view routine) const;
   static Configuration uniform(Form form);  // named after the form: "float", "fixed", "1819"

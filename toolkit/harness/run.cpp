@@ -96,6 +96,11 @@ class Flight {
     for (Station& s : stations_)
       for (const ResolvedValue& v : values) s.run->avionics->set(v.cell, v.value);
   }
+  // Each station's configuration's own cells; `own` is indexed like `set`, which holds the stations' runs.
+  void set_own(const std::vector<ConfigRun>& set, const std::vector<std::vector<ResolvedValue>>& own) {
+    for (Station& s : stations_)
+      for (const ResolvedValue& v : own[static_cast<std::size_t>(s.run - set.data())]) s.run->avionics->set(v.cell, v.value);
+  }
 
  private:
   void send(bool operate) {
@@ -229,11 +234,14 @@ void fly(const Program& program, const Flown& f, RunResult& result, std::vector<
       r.cells.reserve(frames * result.cells.size());
       r.bits.reserve(frames * result.cells.size());
     }
+  std::vector<std::vector<ResolvedValue>> own;
+  for (const Configuration& c : scenario.configs) own.push_back(resolve(block, c.cells));
   FlightWatch* watch = f.options.watch;
   const ConfigRun& watched = set[lockstep ? result.flying : 0];
   for (auto& flight : flights) {
     flight->set(f.block_data);
     flight->set(f.udat);
+    flight->set_own(set, own);
     for (int i = 0; i < scenario.ic_frames; ++i) flight->ic_frame();
     if (watch) watch->frame(0, flight->aircraft(), watched);
     std::size_t next_event = 0;

@@ -224,10 +224,11 @@ std::vector<Configuration> read_configs(const Reader& r, const toml::table& t) {
     } else if (const toml::table* forms = node.as_table()) {
       for (const auto& [routine, form] : *forms) {
         if (routine.str() == "default") c.default_form = r.form(form);
+        else if (routine.str() == "stl") c.cells = r.cells(*r.table(*forms, "stl"));
         else c.forms[std::string(routine.str())] = r.form(form);
       }
     } else {
-      r.fail(node, "a configuration is a form (\"fixed\") or a table { default = \"fixed\", ROUTINE = \"1819\" }");
+      r.fail(node, "a configuration is a form (\"fixed\") or a table { default = \"fixed\", ROUTINE = \"1819\", stl = { CELL = value } }");
     }
     configs.push_back(std::move(c));
   }
@@ -247,6 +248,12 @@ void read_tolerances(const Reader& r, const toml::table& t, Tolerances& tol) {
   };
   map("cells", tol.cells);
   map("trajectory", tol.trajectory);
+}
+
+void read_compare(const Reader& r, const toml::table& t, CompareSettings& c) {
+  r.keys(t, {"navigation_from_s"}, "[compare]");
+  r.number(t, "navigation_from_s", c.navigation_from_s);
+  if (c.navigation_from_s < 0) r.fail(*t.get("navigation_from_s"), "navigation_from_s is a time, 0 or more");
 }
 
 template <class Enum, std::size_t N>
@@ -303,7 +310,7 @@ std::vector<Print> read_prints(const Reader& r, const toml::node& node) {
 Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::path& file) {
   r.keys(doc,
          {"name", "description", "duration_s", "ic_frames", "seed", "mode", "flying", "tracing", "trim",
-          "environment", "interface", "stl", "event", "configs", "tolerance", "output", "print",
+          "environment", "interface", "stl", "event", "configs", "tolerance", "compare", "output", "print",
           "montecarlo"},  // [montecarlo]: read by toolkit/montecarlo from the same file (docs/montecarlo.md)
          "the scenario");
   Scenario s;
@@ -341,6 +348,7 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   if (s.configs.empty())
     for (Form f : kForms) s.configs.push_back(Configuration::uniform(f));
   if (const toml::table* t = r.table(doc, "tolerance")) read_tolerances(r, *t, s.tolerances);
+  if (const toml::table* c = r.table(doc, "compare")) read_compare(r, *c, s.compare);
   if (const toml::table* o = r.table(doc, "output")) read_outputs(r, *o, s.outputs);
   if (const toml::node* p = doc.get("print")) s.outputs.prints = read_prints(r, *p);
   if (!s.flying.empty() &&
@@ -478,6 +486,7 @@ std::string write_scenario(const Scenario& s) {
   for (const Configuration& c : defaults ? std::vector<Configuration>{} : s.configs) {
     std::string forms = fmt::format("default = {}", toml_string(form_name(c.default_form)));
     for (const auto& [routine, form] : c.forms) forms += fmt::format(", {} = {}", toml_string(routine), toml_string(form_name(form)));
+    if (!c.cells.empty()) forms += ", stl = " + cell_table(c.cells);
     out += fmt::format("{} = {{ {} }}\n", toml_string(c.name), forms);
   }
   out += fmt::format("\n[tolerance]\nlsb = {}\n", number_text(s.tolerances.lsb));
@@ -488,6 +497,8 @@ std::string write_scenario(const Scenario& s) {
   };
   if (!s.tolerances.cells.empty()) out += fmt::format("cells = {}\n", map(s.tolerances.cells));
   if (!s.tolerances.trajectory.empty()) out += fmt::format("trajectory = {}\n", map(s.tolerances.trajectory));
+  if (s.compare.navigation_from_s != 0)
+    out += fmt::format("\n[compare]\nnavigation_from_s = {}\n", number_text(s.compare.navigation_from_s));
   write_outputs(out, s.outputs);
   return out;
 }

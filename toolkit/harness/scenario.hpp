@@ -24,12 +24,6 @@ namespace sharp::harness {
 // trajectories in independent flights (what each form does to the aircraft).
 enum class CompareMode : std::uint8_t { independent, lockstep, both };
 
-struct CellValue {
-  std::string cell;  // an STL cell name, or ARRAY(i)
-  double value = 0;  // physical units
-  SourcePos pos;     // where the scenario says it
-};
-
 // Applied before the avionics run of the operate frame at time_s; `cycle = N` in the file is the
 // report's iteration number (N = 1 the first operate frame, at 0 s), kept for the print-outs.
 // `press = [n, ...]` presses the mode buttons of modes n (ID(n+1) = -1), as IMDSWT does.
@@ -43,6 +37,11 @@ struct Tolerances {
   double lsb = 4.0;  // float against fixed or 1819A, per cell, unless `cells` says otherwise
   std::map<std::string, double, std::less<>> cells;       // LSBs
   std::map<std::string, double, std::less<>> trajectory;  // physical units, per variable
+};
+
+// [compare]: how `sharp compare` measures (docs/scenarios.md).
+struct CompareSettings {
+  double navigation_from_s = 0;  // the navigation errors are measured from this operate time on
 };
 
 struct EnvironmentChoice {
@@ -90,6 +89,7 @@ struct Scenario {
   std::vector<Event> events;     // in time order
   std::vector<Configuration> configs;
   Tolerances tolerances;
+  CompareSettings compare;
   Outputs outputs;
   SourcePos trim_pos;  // where the trim is asked for: a failure to trim points here
 };
