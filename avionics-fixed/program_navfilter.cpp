@@ -20,9 +20,8 @@ using harness::cells;
 
 constexpr Files kNavfilter{"avionics-float/navfilter.cpp", "avionics-fixed/navfilter.hpp",
                            "avionics-1819/navfilter.s"};
-// COMFIL's listing does not fit the code space this area has in bank 1 (docs/navigation.md, "COMFIL"):
-// its spec has the float and fixed forms only, and it is not in the frame yet.
-constexpr Files kComfil{"avionics-float/navfilter.cpp", "avionics-fixed/navfilter.hpp", ""};
+// COMFIL's listing is in bank 4, its own file (docs/navigation.md, "COMFIL"): bank 1 has no room for it.
+constexpr Files kComfil{"avionics-float/navfilter.cpp", "avionics-fixed/navfilter.hpp", "avionics-1819/comfil.s"};
 
 // gnc-notes C4's pole frequencies by source (rad/s), within its table's ranges.
 constexpr double kOmegaMls = 0.25;        // MLS horizontal 0.2-0.3
@@ -47,7 +46,9 @@ constexpr std::string_view kVelocityStep =
     "V x 0.8, A x 0.2, B x 0.0125 and the gain products truncated in the residue: the carry, 1-2 counts";
 constexpr std::string_view kResidual =
     "e = 16 (Z - X) - R/256 truncates the residue (a count) and the fade's quotient (a count)";
-constexpr std::string_view kBias = "K3 e truncated by the shift 12: a count or two of 16384 per ft/s**2";
+constexpr std::string_view kBias =
+    "K3 times the residual's truncated count (R/256 at 4 per ft): 204.8 k3 a count, 3.2 for the MLS's k3, and "
+    "K3 e truncated by the shift 12, a count: 4.2 (3.66 seen on equivalence.cpp's vectors)";
 constexpr std::string_view kHeightBias =
     "K3 times the residual's truncated count (R/256 at 4 per ft): 204.8 k3 a count, 26 for the radar's k3 "
     "(17 seen)";
@@ -110,7 +111,7 @@ harness::RoutineSpec comfil() {
                   {"INAVR(1)", 4096, kResidue}, {"INAVR(2)", 4096, kResidue},  {"INAVR(3)", 256, kResidue},
                   {"IDNVR(1)", 64, kResidue},   {"IDNVR(2)", 64, kResidue},    {"IDNVR(3)", 64, kResidue},
                   {"INERR(1)", 3, kResidual},   {"INERR(2)", 3, kResidual},    {"INERR(3)", 3, kResidual},
-                  {"IBNAV(1)", 3, kBias},       {"IBNAV(2)", 3, kBias},        {"IBNAV(3)", 30, kHeightBias}};
+                  {"IBNAV(1)", 5, kBias},       {"IBNAV(2)", 5, kBias},        {"IBNAV(3)", 30, kHeightBias}};
   return r;
 }
 

@@ -138,7 +138,7 @@ Area navigation_area() {
   // nav-ils: VHFILS and SBILS (program_ils.cpp) between TACAN and VLDNAV, which selects the ILS.
   for (const auto& value : ils_block_data()) block_data.push_back(value);
   // nav-filter: DIRCOS INERAC INERGM (program_navfilter.cpp) after AIRACC, before WIND. COMFIL belongs
-  // between INERAC and INERGM once its listing has code space (docs/navigation.md, "COMFIL").
+  // between INERAC and INERGM once the closed-loop comparisons allow for it (docs/navigation.md, "COMFIL").
   for (const auto& value : navfilter_block_data()) block_data.push_back(value);
   return {{sblgsn(), tacan(), vhfils(), sbils(), vldnav(), airacc_routine(), dircos_routine(), inerac_routine(),
            inergm_routine(), wind_routine(), ilswnd_routine()},

@@ -19,7 +19,7 @@ TEST_CASE("the page has every section, in order, and one SVG chart per plot") {
   const auto page = html_page(sample_document());
   std::size_t at = 0;
   for (const char* id :
-       {"summary", "divergence", "trajectory-divergence", "overflows", "core", "cycles", "trajectories"}) {
+       {"summary", "divergence", "trajectory-divergence", "navigation-error", "overflows", "core", "cycles", "trajectories"}) {
     const auto next = page.find(fmt::format("<section id=\"{}\">", id));
     REQUIRE(next != std::string::npos);
     CHECK(next > at);

@@ -1,4 +1,4 @@
-// Every routine of stoland::program() alone, on random vectors drawn from its cells' intervals and
+// Every routine of stoland::program() alone, and COMFIL (a listing not in the frame yet), on random vectors drawn from its cells' intervals and
 // on the ends of each interval: the fixed form and the listing agree to the bit on the whole STL
 // block (outside a documented exception); the fixed form records no overflow; the float form, run
 // on the same words' physical values, is within the stated LSBs of the fixed form (the routine's
@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include "avionics-fixed/program_navfilter.hpp"
 #include "fixed/fixed.hpp"
 #include "harness/cells.hpp"
 #include "tests/routines/fixture.hpp"
@@ -113,12 +114,20 @@ std::vector<Block> vectors(const harness::RoutineSpec& r, std::uint64_t seed) {
   return all;
 }
 
+// The frame's routines, and COMFIL: its listing is in bank 4 but it is not in the frame yet
+// (docs/navigation.md, "COMFIL: the listing in bank 4").
+std::vector<harness::RoutineSpec> covered() {
+  std::vector<harness::RoutineSpec> all = program().routines;
+  all.push_back(stoland::comfil_routine());
+  return all;
+}
+
 }  // namespace
 
 TEST_CASE("each routine's fixed form and listing agree to the bit, and the float form within its LSBs") {
   Emulated emulated;
   std::uint64_t seed = 1975;
-  for (const harness::RoutineSpec& r : program().routines) {
+  for (const harness::RoutineSpec& r : covered()) {
     SECTION(std::string(r.name)) {
       for (const Block& in : vectors(r, seed)) {
         check_fixed_against_listing(r, emulated, in);

@@ -1,6 +1,7 @@
 #include "harness/compare.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -273,6 +274,73 @@ json trajectories(const RunResult& r) {
   return {{"time_s", time}, {"variables", variables}};
 }
 
+// The navigation estimate COMFIL keeps (IXNAV IYNAV IHNAV) against the truth it estimates: the
+// aircraft's recorded runway x, y and height.
+struct NavigationAxis {
+  std::string_view name, cell, truth;
+};
+constexpr std::array<NavigationAxis, 3> kNavigationAxes{{
+    {"along-track", "IXNAV", "x"}, {"cross-track", "IYNAV", "y"}, {"height", "IHNAV", "height"}}};
+
+std::optional<std::size_t> column_of(const std::vector<std::string>& names, std::string_view name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - names.begin());
+}
+
+std::size_t trajectory_column(std::string_view name) {
+  const auto it = std::find_if(kTrajectory.begin(), kTrajectory.end(),
+                               [&](const TrajectoryVariable& v) { return v.name == name; });
+  return static_cast<std::size_t>(it - kTrajectory.begin());
+}
+
+// Mean, sigma (about the mean) and max |error| of one axis over the frames from `first` on.
+json axis_error(const RunResult& r, const ConfigRun& c, const NavigationAxis& axis, std::size_t cell,
+                std::size_t first) {
+  const std::size_t n = r.cells.size();
+  const std::size_t v = trajectory_column(axis.truth);
+  double sum = 0, sum_sq = 0, max_abs = 0;
+  std::size_t max_frame = first;
+  for (std::size_t k = first; k < c.frames; ++k) {
+    const double e = c.at(k, cell, n) - c.trajectory[k * kTrajectory.size() + v];
+    sum += e;
+    sum_sq += e * e;
+    if (std::fabs(e) > max_abs) max_abs = std::fabs(e), max_frame = k;
+  }
+  const std::size_t count = c.frames > first ? c.frames - first : 0;
+  const auto stat = [&](double value) { return count ? json(value) : json(nullptr); };
+  const double mean = count ? sum / static_cast<double>(count) : 0;
+  const double variance = count ? std::max(0.0, sum_sq / static_cast<double>(count) - mean * mean) : 0;
+  return {{"name", axis.name},
+          {"cell", axis.cell},
+          {"truth", axis.truth},
+          {"unit", kTrajectory[v].unit},
+          {"mean", stat(mean)},
+          {"sigma", stat(std::sqrt(variance))},
+          {"max_abs", stat(max_abs)},
+          {"time_of_max_s", stat(static_cast<double>(max_frame) * r.frame_s)}};
+}
+
+// Null when the program has no navigation estimate (no routine declares IXNAV IYNAV IHNAV).
+json navigation_error(const RunResult& r) {
+  std::array<std::size_t, kNavigationAxes.size()> columns{};
+  for (std::size_t i = 0; i < kNavigationAxes.size(); ++i) {
+    const auto column = column_of(r.cell_names, kNavigationAxes[i].cell);
+    if (!column) return nullptr;
+    columns[i] = *column;
+  }
+  const double from_s = r.scenario->compare.navigation_from_s;
+  const auto first = static_cast<std::size_t>(std::ceil(from_s / r.frame_s - 1e-9));
+  json configs = json::array();
+  for (const ConfigRun& c : r.configs) {
+    json axes = json::array();
+    for (std::size_t i = 0; i < kNavigationAxes.size(); ++i)
+      axes.push_back(axis_error(r, c, kNavigationAxes[i], columns[i], first));
+    configs.push_back({{"config", c.name}, {"frames", c.frames > first ? c.frames - first : 0}, {"axes", axes}});
+  }
+  return {{"from_s", from_s}, {"configs", configs}};
+}
+
 json configs(const RunResult& r) {
   json out = json::array();
   for (const ConfigRun& c : r.configs) {
@@ -320,6 +388,7 @@ nlohmann::json comparison_document(const RunResult& r) {
       {"core", core(r, *emulated)},
       {"cycles", cycles(r, failures)},
       {"trajectories", trajectories(r)},
+      {"navigation_error", navigation_error(r)},
   };
   doc["verdict"] = {{"pass", failures.empty()}, {"failures", failures}};
   return doc;

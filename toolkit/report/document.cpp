@@ -369,6 +369,28 @@ Trajectories read_trajectories(const Field& f, const ConfigNames& names) {
   return t;
 }
 
+NavigationAxisError read_navigation_axis(const Field& f) {
+  NavigationAxisError a;
+  a.name = f["name"].string();
+  a.cell = f["cell"].string();
+  a.truth = f["truth"].string();
+  a.unit = f["unit"].string();
+  a.mean = optional_number(f["mean"]);
+  a.sigma = optional_number(f["sigma"]);
+  a.max_abs = optional_number(f["max_abs"]);
+  a.time_of_max_s = optional_number(f["time_of_max_s"]);
+  return a;
+}
+
+NavigationError read_navigation(const Field& f, const ConfigNames& names) {
+  NavigationError n;
+  n.from_s = f["from_s"].number();
+  n.configs = f["configs"].array([&](const Field& c) {
+    return ConfigNavigationError{names.read(c["config"]), c["frames"].count(), c["axes"].array(read_navigation_axis)};
+  });
+  return n;
+}
+
 Verdict read_verdict(const Field& f) { return {f["pass"].boolean(), f["failures"].array(&Field::string)}; }
 
 }  // namespace
@@ -392,6 +414,8 @@ Document read_document(const json& doc) {
   d.core = nullable(root["core"], read_core);
   d.cycles = read_cycles(root["cycles"], names);
   d.trajectories = read_trajectories(root["trajectories"], names);
+  if (const auto navigation = root.optional_member("navigation_error"))  // optional member: older documents
+    d.navigation = nullable(*navigation, [&](const Field& f) { return read_navigation(f, names); });
   d.verdict = read_verdict(root["verdict"]);
   return d;
 }

@@ -154,6 +154,29 @@ struct Trajectories {
   std::vector<Variable> variables;
 };
 
+// The navigation estimate minus the truth on one axis, over the measured frames (none: no frame).
+struct NavigationAxisError {
+  std::string name;   // along-track, cross-track, height
+  std::string cell;   // the estimate's STL cell
+  std::string truth;  // the trajectory variable it estimates
+  std::string unit;
+  std::optional<double> mean;
+  std::optional<double> sigma;
+  std::optional<double> max_abs;
+  std::optional<double> time_of_max_s;
+};
+
+struct ConfigNavigationError {
+  std::string config;
+  std::int64_t frames = 0;  // measured
+  std::vector<NavigationAxisError> axes;
+};
+
+struct NavigationError {
+  double from_s = 0;  // measured from this operate time ([compare] navigation_from_s)
+  std::vector<ConfigNavigationError> configs;
+};
+
 struct Verdict {
   bool pass = false;
   std::vector<std::string> failures;
@@ -170,6 +193,7 @@ struct Document {
   std::optional<Core> core;  // none when no configuration was assembled for the 1819A
   Cycles cycles;
   Trajectories trajectories;
+  std::optional<NavigationError> navigation;  // none when the program has no navigation estimate
   Verdict verdict;
 };
 

@@ -144,6 +144,13 @@ std::string trajectory_divergence(const Document& d) {
   return html_table(trajectory_divergence_table(d));
 }
 
+std::string navigation_error(const Document& d) {
+  if (!d.navigation) return none("The program has no navigation estimate (IXNAV IYNAV IHNAV).");
+  return fmt::format("<p>Estimate minus truth from {} s of the operate run.</p>\n",
+                     Clock(d.scenario.frame_s)(d.navigation->from_s)) +
+         html_table(navigation_error_table(d, *d.navigation));
+}
+
 std::string overflows(const Document& d) {
   if (d.overflows.empty()) return none("No overflow was traced.");
   const auto groups = overflow_group_table(d, overflow_groups(d));
@@ -191,6 +198,7 @@ struct Section {
 constexpr Section sections[] = {{"summary", "Summary", summary},
                                 {"divergence", "Divergence per STL cell", cell_divergence},
                                 {"trajectory-divergence", "Trajectory divergence", trajectory_divergence},
+                                {"navigation-error", "Navigation error", navigation_error},
                                 {"overflows", "Overflows", overflows},
                                 {"core", "Core size", core},
                                 {"cycles", "Cycles", cycles},

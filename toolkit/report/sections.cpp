@@ -194,6 +194,18 @@ Table trajectory_divergence_table(const Document& d) {
   return t;
 }
 
+Table navigation_error_table(const Document& d, const NavigationError& n) {
+  const Clock clock(d.scenario.frame_s);
+  const auto figure = [](const std::optional<double>& x) { return x ? significant(*x) : std::string("-"); };
+  Table t({{"config"}, {"axis"}, {"estimate"}, {"truth"}, {"unit"}, {"mean", true}, {"sigma", true},
+           {"max |error|", true}, {"t max (s)", true}});
+  for (const auto& c : n.configs)
+    for (const auto& a : c.axes)
+      t.add({c.config, a.name, a.cell, a.truth, a.unit, figure(a.mean), figure(a.sigma), figure(a.max_abs),
+             clock(a.time_of_max_s)});
+  return t;
+}
+
 std::vector<OverflowGroup> overflow_groups(const Document& d) {
   using Key = std::tuple<std::string, std::string, std::optional<std::string>, std::optional<std::string>>;
   std::vector<std::pair<Key, OverflowGroup>> groups;

@@ -38,6 +38,9 @@ std::size_t failing_cells(const Document& d);
 // Trajectory divergence, worst first (failures first, then by the largest fraction of tolerance).
 Table trajectory_divergence_table(const Document& d);
 
+// Navigation error (estimate minus truth): one row per configuration and axis, in document order.
+Table navigation_error_table(const Document& d, const NavigationError& n);
+
 // Overflows grouped by configuration, source, routine and cell: unexplained first, then by count.
 struct OverflowGroup {
   const Overflow* first = nullptr;  // the group's earliest site

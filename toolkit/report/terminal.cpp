@@ -57,6 +57,13 @@ std::string trajectory_divergence(const Document& d) {
          render_text(trajectory_divergence_table(d), indent);
 }
 
+std::string navigation_error(const Document& d) {
+  if (!d.navigation) return "";  // the program has no navigation estimate
+  return heading(fmt::format("Navigation error (estimate - truth), from {} s",
+                             Clock(d.scenario.frame_s)(d.navigation->from_s))) +
+         render_text(navigation_error_table(d, *d.navigation), indent);
+}
+
 std::string overflows(const Document& d) {
   if (d.overflows.empty()) return heading("Overflows: none traced");
   std::int64_t total = 0;
@@ -92,7 +99,7 @@ std::string cycles(const Document& d) {
 }  // namespace
 
 std::string render_terminal(const Document& d) {
-  return summary(d) + cell_divergence(d) + trajectory_divergence(d) + overflows(d) + core(d) + cycles(d);
+  return summary(d) + cell_divergence(d) + trajectory_divergence(d) + navigation_error(d) + overflows(d) + core(d) + cycles(d);
 }
 
 }  // namespace sharp::report
