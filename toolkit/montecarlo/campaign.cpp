@@ -339,6 +339,11 @@ void fly_runs(const Campaign& c, unsigned threads, std::uint64_t first, std::uin
   }
 }
 
+void folded(const CampaignOptions& o, const Statistics& s, std::uint64_t done, std::uint64_t total) {
+  if (o.db && (s.runs() % Statistics::kBlock == 0 || done == total)) o.db->put(s);
+  if (o.progress) o.progress(done, total);
+}
+
 Outcome run_campaign(const Campaign& c, const CampaignOptions& o) {
   if (o.shard.count == 0 || o.shard.index >= o.shard.count) throw Error("a shard is i/N with 0 <= i < N");
   const std::uint64_t first = o.shard.first(c.spec.runs), last = o.shard.last(c.spec.runs);
@@ -355,8 +360,7 @@ Outcome run_campaign(const Campaign& c, const CampaignOptions& o) {
   const auto fold = [&](const RunRecord& r) {
     out.statistics.add(r);
     ++next_fold;
-    if (o.db && (out.statistics.runs() % Statistics::kBlock == 0 || next_fold == last)) o.db->put(out.statistics);
-    if (o.progress) o.progress(next_fold - first, last - first);
+    folded(o, out.statistics, next_fold - first, last - first);
   };
   while (next_fold < last) {
     for (; !stopping && next_submit < last && next_submit - next_fold < window; ++next_submit)

@@ -158,6 +158,10 @@ struct Outcome {
 
 Outcome run_campaign(const Campaign& c, const CampaignOptions& options);
 
+// After a run is folded: the database keeps the statistics at the end of every exact block and after
+// the last run of the shard (what a resume starts from), the progress callback hears of it.
+void folded(const CampaignOptions& options, const Statistics& s, std::uint64_t done, std::uint64_t total);
+
 // Flies the runs of [first, last) that `wanted` accepts on `threads` worker threads (0: every core),
 // and hands each record to `done` on the calling thread, in the order they finish; stops flying when
 // `done` returns false. At most 4 x threads runs are queued at a time. (A rank's part of an MPI

@@ -160,8 +160,7 @@ class Collector {
         return;
       }
       ++next_fold_;
-      if (o_.db && (out_.statistics.runs() % Statistics::kBlock == 0 || next_fold_ == last)) o_.db->put(out_.statistics);
-      if (o_.progress) o_.progress(next_fold_, last);
+      folded(o_, out_.statistics, next_fold_, last);
     }
   }
 
