@@ -209,6 +209,7 @@ TEST_CASE("the Monte Carlo cards' faults are errors at their file:line:column", 
       // Found by the campaign in the converted [montecarlo] table, reported at the card.
       {"LOOP 3\nSTAT 1.0 2.5\n", kCardsLine + 1, 1, "a point is a time in [0, 2) s"},
       {"LOOP 3\nDISP\nA(241) NORMAL 10.0\n/\n", kCardsLine + 2, 1, "impossible bounds: trim.height_ft"},
+      {"LOOP 3\nDISP\nA(240) UNIFORM -1E308 1E308\n/\n", kCardsLine + 2, 1, "is wider than the largest double"},
   };
   for (const Case& c : cases) {
     INFO(c.cards);

@@ -10,7 +10,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the fuzzers failed")
 endif()
-foreach(target deck scenario)
+foreach(target deck scenario montecarlo)
   file(MAKE_DIRECTORY ${BUILD}/new/${target})
   execute_process(COMMAND ${BUILD}/${target}_fuzz -max_total_time=${FUZZ_SECONDS} -seed=1975 -max_len=4096
                           -artifact_prefix=${BUILD}/${target}- ${BUILD}/new/${target} ${SOURCE}/tests/fuzz/corpus/${target}

@@ -2,7 +2,7 @@
 find_package(tomlplusplus REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
-add_library(sharp_montecarlo statistics.cpp spec.cpp campaign.cpp database.cpp results.cpp)
+add_library(sharp_montecarlo statistics.cpp spec.cpp program_spec.cpp campaign.cpp database.cpp results.cpp)
 target_include_directories(sharp_montecarlo PUBLIC ${PROJECT_SOURCE_DIR}/toolkit)
 # No fused multiply-add contraction: a campaign's statistics must be the same bits on every machine.
 target_compile_options(sharp_montecarlo PRIVATE -ffp-contract=off)

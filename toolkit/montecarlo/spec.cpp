@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "harness/cells.hpp"
+#include "aircraft/core/aircraft.hpp"
 
 namespace sharp::montecarlo {
 
@@ -113,10 +113,13 @@ class Reader {
   std::string file_;
 };
 
-// The probability that a normal(mean, sigma) draw falls in [min, max].
+constexpr double kLargest = std::numeric_limits<double>::max();
+
+// The probability that a normal(mean, sigma) draw falls in [min, max] and is a finite double: what
+// truncated_normal keeps. Dividing by sigma before sqrt(2) keeps a sigma near the largest double finite.
 double normal_mass(const Dispersion& d) {
-  const auto cdf = [&](double x) { return 0.5 * std::erfc(-(x - d.mean) / (d.sigma * std::sqrt(2.0))); };
-  return cdf(d.max) - cdf(d.min);
+  const auto cdf = [&](double x) { return 0.5 * std::erfc(-((x - d.mean) / d.sigma) / std::sqrt(2.0)); };
+  return cdf(std::min(d.max, kLargest)) - cdf(std::max(d.min, -kLargest));
 }
 
 void read_distribution(const Reader& r, const toml::table& t, const toml::node& item, Dispersion& d) {
@@ -142,6 +145,9 @@ void read_distribution(const Reader& r, const toml::table& t, const toml::node& 
   } else if (kind == "uniform") {
     only({"target", "distribution", "min", "max"});
     if (!min || !max) r.fail(item, "a uniform dispersion needs min and max");
+    // draw() scales a uniform [0, 1) by the width: an infinite width would draw infinities.
+    if (!std::isfinite(*max - *min))
+      r.fail(*t.get("max"), fmt::format("impossible bounds: [{}, {}] is wider than the largest double", *min, *max));
     d.distribution = Distribution::uniform;
   } else if (kind == "choice") {
     only({"target", "distribution", "values"});
@@ -154,9 +160,35 @@ void read_distribution(const Reader& r, const toml::table& t, const toml::node& 
   }
 }
 
+// The least and the largest draw of a numeric dispersion: its bounds, within 40 sigma of a normal's
+// mean (random::Stream::normal never goes beyond 14.3: its tail's uniform is at least 2^-54), and
+// within the doubles (truncated_normal draws again on an overflow).
+struct Reach {
+  double low, high;
+};
+Reach reach(const Dispersion& d) {
+  double low = d.min, high = d.max;
+  if (d.distribution == Distribution::normal) {
+    low = std::max(low, d.mean - 40 * d.sigma);
+    high = std::min(high, d.mean + 40 * d.sigma);
+  }
+  return {std::max(low, -kLargest), std::min(high, kLargest)};
+}
+
+// What a run flies, base + draw, stays at or above the target's floor and is a finite double.
+void check_sum(const Reader& r, const toml::node& item, const Dispersion& d, double base, double floor) {
+  if (base + d.min < floor)
+    r.fail(item, fmt::format("impossible bounds: {} = {} {:+} can go below {}; give min >= {}", d.target, base, d.min,
+                             floor, floor - base));
+  const Reach draws = reach(d);
+  if (!std::isfinite(base + draws.low) || !std::isfinite(base + draws.high))
+    r.fail(item, fmt::format("impossible bounds: {} = {} plus a draw in [{}, {}] overflows a double", d.target, base,
+                             draws.low, draws.high));
+}
+
 // The target exists, takes this kind of distribution, and its bounds keep it physical.
 void check_target(const Reader& r, const toml::table& t, const toml::node& item, const Dispersion& d,
-                  const Scenario& scenario, const harness::Program& program) {
+                  const Scenario& scenario, const ProgramCells& cells) {
   const toml::node& at = *t.get("target");
   if (d.target == kTurbulence) {
     if (d.distribution != Distribution::choice)
@@ -169,33 +201,34 @@ void check_target(const Reader& r, const toml::table& t, const toml::node& item,
   if (d.distribution == Distribution::choice) r.fail(item, fmt::format("{} takes a normal or uniform distribution", d.target));
   if (d.target.starts_with(kCellPrefix)) {
     const std::string_view cell = std::string_view(d.target).substr(kCellPrefix.size());
-    if (!harness::find_cell(*program.block, cell)) r.fail(at, fmt::format("the STL common block has no cell {}", cell));
+    if (!cells.find(cell)) r.fail(at, fmt::format("the STL common block has no cell {}", cell));
     return;
   }
   if (const harness::ErrorTerm* term = error_term(d.target)) {
-    const double base = harness::term_value(scenario.environment.errors, *term);
-    if (base + d.min < term->floor)
-      r.fail(item, fmt::format("impossible bounds: {} = {} {:+} can go below {}; give min >= {}", d.target, base, d.min,
-                               term->floor, term->floor - base));
+    check_sum(r, item, d, harness::term_value(scenario.environment.errors, *term), term->floor);
     return;
   }
-  if (!noise_channel(d.target).empty()) {
+  if (const std::string channel = noise_channel(d.target); !channel.empty()) {
     if (d.min < 0)
       r.fail(item, fmt::format("impossible bounds: {} is a factor on the noise sigmas and can go below 0; give min >= 0",
                                d.target));
+    // Scaled by the largest factor a draw can be, every sigma stays a finite double.
+    harness::NavaidErrors scaled = scenario.environment.errors;
+    const double largest = reach(d).high;
+    harness::scale_noise(scaled, channel, largest);
+    for (const auto& [path, value] : scaled.terms)
+      if (!std::isfinite(value))
+        r.fail(item, fmt::format("impossible bounds: {} up to {} makes {} overflow a double", d.target, largest, path));
     return;
   }
   const NumericTarget* target = numeric_target(d.target);
   if (!target) r.fail(at, fmt::format("unknown dispersion target '{}' (known: {})", d.target, known_targets()));
   Scenario copy = scenario;
-  const double base = target->value(copy);
-  if (base + d.min < target->floor)
-    r.fail(item, fmt::format("impossible bounds: {} = {} {:+} can go below {}; give min >= {}", d.target, base,
-                             d.min, target->floor, target->floor - base));
+  check_sum(r, item, d, target->value(copy), target->floor);
 }
 
 std::vector<Dispersion> read_dispersions(const Reader& r, const toml::node& node, const Scenario& scenario,
-                                         const harness::Program& program) {
+                                         const ProgramCells& cells) {
   std::vector<Dispersion> out;
   for (const toml::node& item : r.array(node, "dispersion")) {
     const toml::table* t = item.as_table();
@@ -207,7 +240,7 @@ std::vector<Dispersion> read_dispersions(const Reader& r, const toml::node& node
     if (std::any_of(out.begin(), out.end(), [&](const Dispersion& o) { return o.target == d.target; }))
       r.fail(*t->get("target"), fmt::format("{} is dispersed twice", d.target));
     read_distribution(r, *t, item, d);
-    check_target(r, *t, item, d, scenario, program);
+    check_target(r, *t, item, d, scenario, cells);
     out.push_back(std::move(d));
   }
   return out;
@@ -229,15 +262,15 @@ std::vector<std::size_t> read_variables(const Reader& r, const toml::node& node)
 }
 
 // The cells must be recorded by the run (read or written by a routine), to be timed frame by frame.
-std::vector<std::string> read_transitions(const Reader& r, const toml::node& node, const harness::Program& program) {
+std::vector<std::string> read_transitions(const Reader& r, const toml::node& node, const ProgramCells& cells) {
   std::vector<std::string> out;
-  const std::vector<int> recorded = program.cells();
+  const std::vector<int>& recorded = cells.recorded;
   for (const toml::node& v : r.array(node, "transitions")) {
     std::string name = r.string(v, "a transition");
     const Transition t = parse_transition(name);
     if (t.value && !std::isfinite(*t.value))
       r.fail(v, fmt::format("a transition is CELL or CELL=VALUE, VALUE a number, not '{}'", name));
-    const auto cell = harness::find_cell(*program.block, t.cell);
+    const auto cell = cells.find(t.cell);
     if (!cell) r.fail(v, fmt::format("the STL common block has no cell {}", t.cell));
     if (std::find(recorded.begin(), recorded.end(), *cell) == recorded.end())
       r.fail(v, fmt::format("no routine reads or writes {}: a run does not record it", t.cell));
@@ -271,16 +304,17 @@ std::vector<double> default_points(double duration_s) {
 
 double truncated_normal(const Dispersion& d, random::Stream& s) {
   // The bounds hold at least 1e-3 of the mass (parse_spec), so this ends in 1000 draws on average.
+  // Without a bound, a sigma near the largest double overflows to an infinity, which is no draw.
   for (;;) {
     const double x = d.mean + d.sigma * s.normal();
-    if (x >= d.min && x <= d.max) return x;
+    if (x >= d.min && x <= d.max && std::isfinite(x)) return x;
   }
 }
 
 }  // namespace
 
 Spec parse_spec(std::string_view text, const std::filesystem::path& file, const Scenario& scenario,
-                const harness::Program& program) {
+                const ProgramCells& cells) {
   const Reader r(file.string());
   toml::table doc;
   try {
@@ -308,8 +342,8 @@ Spec parse_spec(std::string_view text, const std::filesystem::path& file, const 
     spec.points = read_points(r, *positions, PointAxis::x, scenario.duration_s);
   }
   if (const toml::node* n = t->get("variables")) spec.variables = read_variables(r, *n);
-  if (const toml::node* n = t->get("dispersion")) spec.dispersions = read_dispersions(r, *n, scenario, program);
-  if (const toml::node* n = t->get("transitions")) spec.transitions = read_transitions(r, *n, program);
+  if (const toml::node* n = t->get("dispersion")) spec.dispersions = read_dispersions(r, *n, scenario, cells);
+  if (const toml::node* n = t->get("transitions")) spec.transitions = read_transitions(r, *n, cells);
   return spec;
 }
 
@@ -338,34 +372,25 @@ std::vector<double> draw(const Spec& spec, random::Seed run_seed) {
   return out;
 }
 
-void apply(const Spec& spec, const std::vector<double>& drawn, const harness::Program& program, Scenario& scenario) {
+std::string_view dispersed_cell(const Dispersion& d) {
+  return d.target.starts_with(kCellPrefix) ? std::string_view(d.target).substr(kCellPrefix.size()) : std::string_view();
+}
+
+void apply_to_scenario(const Dispersion& d, double drawn, Scenario& scenario) {
   using aircraft::environment::TurbulenceSeverity;
-  for (std::size_t i = 0; i < spec.dispersions.size(); ++i) {
-    const Dispersion& d = spec.dispersions[i];
-    if (d.target == kTurbulence) {
-      const std::string& v = d.values[static_cast<std::size_t>(drawn[i])];
-      if (v == "none") scenario.environment.turbulence.reset();
-      else if (v == "light") scenario.environment.turbulence = TurbulenceSeverity::light;
-      else if (v == "moderate") scenario.environment.turbulence = TurbulenceSeverity::moderate;
-      else scenario.environment.turbulence = TurbulenceSeverity::severe;
-    } else if (d.target.starts_with(kCellPrefix)) {
-      // Offset from the value the run would set: the scenario's [stl], or else BLOCK DATA.
-      const std::string cell = d.target.substr(kCellPrefix.size());
-      const int number = *harness::find_cell(*program.block, cell);
-      double base = 0;
-      for (const auto& [c, v] : program.block_data)
-        if (c == number) base = v;
-      for (const harness::CellValue& c : scenario.cells)
-        if (c.cell == cell) base = c.value;
-      scenario.cells.push_back({cell, base + drawn[i], d.pos});
-    } else if (const harness::ErrorTerm* term = error_term(d.target)) {
-      harness::NavaidErrors& e = scenario.environment.errors;
-      e.terms[term->path] = harness::term_value(e, *term) + drawn[i];
-    } else if (const std::string channel = noise_channel(d.target); !channel.empty()) {
-      harness::scale_noise(scenario.environment.errors, channel, drawn[i]);
-    } else {
-      numeric_target(d.target)->value(scenario) += drawn[i];
-    }
+  if (d.target == kTurbulence) {
+    const std::string& v = d.values[static_cast<std::size_t>(drawn)];
+    if (v == "none") scenario.environment.turbulence.reset();
+    else if (v == "light") scenario.environment.turbulence = TurbulenceSeverity::light;
+    else if (v == "moderate") scenario.environment.turbulence = TurbulenceSeverity::moderate;
+    else scenario.environment.turbulence = TurbulenceSeverity::severe;
+  } else if (const harness::ErrorTerm* term = error_term(d.target)) {
+    harness::NavaidErrors& e = scenario.environment.errors;
+    e.terms[term->path] = harness::term_value(e, *term) + drawn;
+  } else if (const std::string channel = noise_channel(d.target); !channel.empty()) {
+    harness::scale_noise(scenario.environment.errors, channel, drawn);
+  } else {
+    numeric_target(d.target)->value(scenario) += drawn;
   }
 }
 

@@ -3,20 +3,25 @@
 // many runs from which seed, the variables and the points where their statistics are kept, and the
 // dispersions, each a target of the scenario with a distribution and bounds. Everything is checked
 // against the scenario and the program before any run: a fault is a sharp::SourceError at the
-// offending key.
+// offending key. The reader needs only the program's cells (ProgramCells), not its routines, so
+// that it builds without the avionics (tests/fuzz/montecarlo_fuzz.cpp).
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "harness/routine.hpp"
 #include "harness/scenario.hpp"
 #include "random/random.hpp"
 #include "support/error.hpp"
+
+namespace sharp::harness {
+struct Program;
+}
 
 namespace sharp::montecarlo {
 
@@ -81,8 +86,18 @@ struct Transition {
 };
 Transition parse_transition(const std::string& text);
 
+// What the reader checks stl.CELL targets and transitions against.
+struct ProgramCells {
+  std::function<std::optional<int>(std::string_view)> find;  // a cell's number by name (harness::find_cell)
+  std::vector<int> recorded;                                   // what a run records: harness::Program::cells()
+};
+ProgramCells program_cells(const harness::Program& program);
+
 // The [montecarlo] table of the scenario file `text` (named `file` in messages); `scenario` is that
-// file already parsed, `program` the avionics it runs (for stl.CELL targets).
+// file already parsed, `cells` those of the avionics it runs, or `program` itself (for stl.CELL
+// targets and transitions).
+Spec parse_spec(std::string_view text, const std::filesystem::path& file, const harness::Scenario& scenario,
+                const ProgramCells& cells);
 Spec parse_spec(std::string_view text, const std::filesystem::path& file, const harness::Scenario& scenario,
                 const harness::Program& program);
 
@@ -93,6 +108,10 @@ std::vector<double> draw(const Spec& spec, random::Seed run_seed);
 // turbulence intensity replaced.
 void apply(const Spec& spec, const std::vector<double>& drawn, const harness::Program& program,
            harness::Scenario& scenario);
+// The cell an stl.CELL dispersion offsets (its base is the program's BLOCK DATA: apply), or empty.
+std::string_view dispersed_cell(const Dispersion& d);
+// A draw applied to any other target.
+void apply_to_scenario(const Dispersion& d, double drawn, harness::Scenario& scenario);
 
 // "0.25" for a number, the chosen value's name for a choice.
 std::string drawn_text(const Dispersion& d, double drawn);
