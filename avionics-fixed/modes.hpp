@@ -6,17 +6,20 @@
 // the panel is off (IONSTB 0) and presses wait. The first operate frame is STANDBY (+1): the
 // program presses STANDBY/ON, ID(1). The next frame takes that press and turns the panel ON (-1).
 // Once on, each press of a mode this issue engages is taken and cleared (the buttons are momentary):
-// it becomes the arm word of its axis, IPARM (6, 7, 8, 10), IRARM (9, 11) or IATARM (3, 4). The
+// it becomes the arm word of its axis, IPARM (6, 7, 8, 10, 14), IRARM (9, 11) or IATARM (3, 4). The
 // buttons are read in increasing order, so of two presses on one axis in a frame the higher mode
 // wins (section 4.3 (6): with 1307 and 1309 both set the deck flies FPA hold). A press of the
 // go-around button IDS214 arms the go-around (IGAARM -1). The presses of the guidance modes (1, 2,
-// 5, 12..15) stay in their ID cells for the issues that engage them.
+// 5, 12, 13, 15) stay in their ID cells for the issues that engage them; the MLS button (14) arms the
+// glide slope (docs/approach.md).
 //
 // APEXEC, arm and engage. With the panel on and the autopilot engaged (IAPEN), an armed go-around
 // engages IPMODE = IRMODE = 16 (and the autothrottle's 16); an armed vertical or lateral mode
 // replaces the engaged one (a new vertical request also ends the go-around, and the lateral word
 // leaves 16 for heading hold); altitude select reverts to altitude hold when ALTSEL has captured
-// (IALCAP). Otherwise the mode words are 0 and the arms wait. The autothrottle (statement 440)
+// (IALCAP); the glide slope (14) becomes the flare (17) when PAMLS has reached the flare height
+// (IEXFLR), and is turned off (0) when PAMLS refused it below 600 ft (IGSOFF). Otherwise the mode
+// words are 0 and the arms wait. The autothrottle (statement 440), off in the flare (the throttle held),
 // needs the autothrottle switch IDS08 as well: an armed speed mode engages; with none, the
 // autothrottle keeps IATENG (so a deck's IATENG = 3 sticks) and flies IAS hold (3) where IATENG is 0
 // or the go-around is over.
@@ -31,10 +34,12 @@ namespace sharp::avionics_fixed {
 inline constexpr fixed::Routine kModeil{"MODEIL"};
 inline constexpr fixed::Routine kApexec{"APEXEC"};
 
-// The report's mode numbers (B-3: ID(n+1) is mode n); 16, beyond ID(16), is the go-around.
+// The report's mode numbers (B-3: ID(n+1) is mode n); 16, beyond ID(16), is the go-around. The MLS
+// button (mode 14) engages the glide slope, IPMODE 14; its flare is IPMODE 17 (docs/approach.md).
 namespace mode {
 inline constexpr std::int64_t kIasHold = 3, kIasSelect = 4, kAltitudeHold = 6, kAltitudeSelect = 7, kFpaHold = 8,
-                              kHeadingHold = 9, kFpaSelect = 10, kHeadingSelect = 11, kGoAround = 16;
+                              kHeadingHold = 9, kFpaSelect = 10, kHeadingSelect = 11, kGlideslope = 14,
+                              kGoAround = 16, kFlare = 17;
 }  // namespace mode
 
 // A press of the button of mode Mode, ID(Mode+1), is taken: the mode is armed and the button cleared.
@@ -85,6 +90,7 @@ void modeil(fixed::CellBlock stl) {
   take_press<mode::kHeadingHold>(ID, IRARM);
   take_press<mode::kFpaSelect>(ID, IPARM);
   take_press<mode::kHeadingSelect>(ID, IRARM);
+  take_press<mode::kGlideslope>(ID, IPARM);
   // THE GO-AROUND BUTTON
   auto IDS214 = fixed::bind<P>(cell::IDS214, stl);
   if (IDS214 == 0_c) return;
@@ -109,6 +115,10 @@ void autothrottle_mode(fixed::CellBlock stl) {
   const auto go_around = Number::template from_counts<mode::kGoAround>();
   if (IPMODE == go_around) {
     IATENG = go_around;  // GO-AROUND POWER
+    return;
+  }
+  if (IPMODE == Number::template from_counts<mode::kFlare>()) {
+    IATENG = 0_c;  // THE FLARE: THE THROTTLE HELD, THE SPEED BLEEDS (GNC-NOTES C10)
     return;
   }
   auto IATARM = fixed::bind<P>(cell::IATARM, stl);
@@ -161,6 +171,13 @@ void apexec(fixed::CellBlock stl) {
   // REVERSION: ALTITUDE SELECT CAPTURED IS ALTITUDE HOLD
   if (IPMODE == Number::template from_counts<mode::kAltitudeSelect>() && IALCAP != 0_c)
     IPMODE = Number::template from_counts<mode::kAltitudeHold>();
+  // THE APPROACH: THE FLARE HEIGHT REACHED IS THE FLARE; ARMED BELOW 600 FT THE GLIDE SLOPE IS OFF
+  if (IPMODE == Number::template from_counts<mode::kGlideslope>()) {
+    if (fixed::bind<P>(cell::IEXFLR, stl) != 0_c)
+      IPMODE = Number::template from_counts<mode::kFlare>();
+    else if (fixed::bind<P>(cell::IGSOFF, stl) != 0_c)
+      IPMODE = 0_c;
+  }
   // ROLL ENGAGE
   if (IRARM != 0_c) {
     IRMODE = IRARM;

@@ -19,8 +19,9 @@
 // with D = 4096 for x and y (4 ft counts), 256 for h (1/4 ft counts). The residual is
 //   e = 16 LIMIT(Z - X, 4095) - R/256 (x, y),   e = (Z - X) - R/256 (h),
 // faded in after a gated switch (e x NAVSW / NAVFD while NAVSW < NAVFD) and limited to 2047 counts.
-// The horizontal fix is INAVSL's (MLS 2, TACAN 1, ILS 3); the height's IHSRC: radar (2) when valid below
-// RADLM, the MLS or ILS elevation height (3) with MLS and DS14 or with ILS, else baro (1) IZCG - IRNALT.
+// The horizontal fix is INAVSL's (MLS 2, TACAN 1, ILS 3, VOR/DME 4 on TACAN's gains); the height's
+// IHSRC: radar (2) when valid below RADLM, the MLS or ILS elevation height (3) with MLS and DS14 or
+// with ILS, else baro (1) IZCG - IRNALT.
 // Dead reckoning (INAVSL 0): V = VAIR + WND, VR = 0, B bled by B/32 per frame, e = 0, X integrated.
 // At a switch of either source NAVSW restarts at 0 (else it counts to 32767) and a first residual beyond
 // the gate (NAVGH any horizontal axis, NAVGV vertical) sets the fade. The first frame (NAVIN clear)
@@ -318,11 +319,15 @@ void comfil(fixed::CellBlock stl) {
     detail::reckon_axis<P>(stl, 2, IYNAV, IYDNAV, fixed::bind<P>(cell::IVYAIR, stl), fixed::bind<P>(cell::IWNDY, stl));
     return;
   }
-  const bool mls = navaid == kMls, tacan = navaid == kTacan;
-  const auto x_fix = mls ? fixed::bind<P>(cell::IXMLS, stl).read()
-                         : (tacan ? fixed::bind<P>(cell::IXTCN, stl).read() : fixed::bind<P>(cell::IXILS, stl).read());
-  const auto y_fix = mls ? fixed::bind<P>(cell::IYMLS, stl).read()
-                         : (tacan ? fixed::bind<P>(cell::IYTCN, stl).read() : fixed::bind<P>(cell::IYILS, stl).read());
+  const bool mls = navaid == kMls, tacan = navaid == kTacan, vor = navaid == kVorDme;  // vor: VORDME's fix
+  const auto x_fix = mls     ? fixed::bind<P>(cell::IXMLS, stl).read()
+                     : tacan ? fixed::bind<P>(cell::IXTCN, stl).read()
+                     : vor   ? fixed::bind<P>(cell::IXVDM, stl).read()
+                             : fixed::bind<P>(cell::IXILS, stl).read();
+  const auto y_fix = mls     ? fixed::bind<P>(cell::IYMLS, stl).read()
+                     : tacan ? fixed::bind<P>(cell::IYTCN, stl).read()
+                     : vor   ? fixed::bind<P>(cell::IYVDM, stl).read()
+                             : fixed::bind<P>(cell::IYILS, stl).read();
   C ex = detail::horizontal_residual<P>(stl, 1, x_fix, IXNAV.read());
   C ey = detail::horizontal_residual<P>(stl, 2, y_fix, IYNAV.read());
   auto INAVFH = fixed::bind<P>(cell::INAVFH, stl);
@@ -337,7 +342,8 @@ void comfil(fixed::CellBlock stl) {
   ey = detail::limited_residual<P>(detail::faded<P>(stl, INAVFH, ey));
   e(1) = as<fixed::value_t<decltype(e(1))>>(ex);
   e(2) = as<fixed::value_t<decltype(e(2))>>(ey);
-  const int gains = mls ? kGainsMls : (tacan ? kGainsTacan : kGainsIls);
+  // vor: the VOR/DME on the TACAN's gains (gnc-notes C4: "TACAN/VORTAC horizontal").
+  const int gains = mls ? kGainsMls : (tacan || vor ? kGainsTacan : kGainsIls);
   detail::filter_axis<P, 4096>(stl, 1, IXNAV, IXDNAV, fixed::bind<P>(cell::IAXNAV, stl), ex, gains);
   detail::filter_axis<P, 4096>(stl, 2, IYNAV, IYDNAV, fixed::bind<P>(cell::IAYNAV, stl), ey, gains);
 }

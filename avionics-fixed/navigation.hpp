@@ -27,7 +27,7 @@
 //
 // VLDNAV: MLSTRY (MLSOK = AZ and DME valid; MLSTM counts the frames since, to MLSDL), TACTRY
 // (TACOK = neither IDS12 nor IDS13), then NAVSL = 2 (MLS) once MLSTM has reached MLSDL, else 1 with
-// TACOK, else 0 with the dead-reckoning flag DRFLG.
+// TACOK, else 4 (VOR/DME) with VORTRY's VOROK (vor.hpp), else 0 with the dead-reckoning flag DRFLG.
 
 #include <cstdint>
 #include <ratio>
@@ -51,6 +51,7 @@ inline constexpr int kDeadReckoning = 0;
 inline constexpr int kTacan = 1;
 inline constexpr int kMls = 2;
 inline constexpr int kIls = 3;  // nav-ils: while IILSSL selects it and VHFILS finds it usable (ils.hpp)
+inline constexpr int kVorDme = 4;  // vor: with VORTRY's IVOROK, when neither MLS nor TACAN (vor.hpp)
 
 // SQRT's domain: the argument below 2**31, so that the first Newton step from 65535 stays in a word.
 inline constexpr std::int64_t kSqrtLimit = std::int64_t{1} << 31;
@@ -283,29 +284,56 @@ void sblgsn_historical(fixed::CellBlock stl) {
   detail::position<P>(stl, root, elevation);
 }
 
+namespace detail {
+
+// The cells of one bearing-and-range station's position solution (gnc-notes C3): TACAN's, and
+// VORDME's (vor.hpp), which has the same scales.
+struct StationCells {
+  const decltype(stl::ITCBRG)& bearing;  // from the station, from magnetic north
+  const decltype(stl::ITCRNG)& range;    // slant
+  const decltype(stl::IXTAC)& x_station;
+  const decltype(stl::IYTAC)& y_station;
+  const decltype(stl::IHTAC)& h_station;
+  const decltype(stl::ITCSIN)& sine;
+  const decltype(stl::ITCCOS)& cosine;
+  const decltype(stl::ITCHOR)& horizontal;
+  const decltype(stl::IXTCN)& x_fix;
+  const decltype(stl::IYTCN)& y_fix;
+};
+
+// BETA = bearing - RWHDG to +-180 deg, SINCOS of it, the horizontal range from the height above the
+// station (the squares in 16 ft counts), resolved on BETA from the station.
+template <fixed::policy P>
+void station_fix(fixed::CellBlock stl, const StationCells& s) {
+  namespace cell = sharp::stl;
+  using Coarse = fixed::Scaled<std::ratio<1, 16>, fixed::unit::ft, P>;  // 16 ft counts for the squares
+  const auto beta = within_half_turn(fixed::bind<P>(s.bearing, stl) - fixed::bind<P>(cell::IRWHDG, stl));
+  const auto [sine, cosine] = sincos<P>(beta);
+  auto SIN = fixed::bind<P>(s.sine, stl);
+  auto COS = fixed::bind<P>(s.cosine, stl);
+  SIN = sine;
+  COS = cosine;
+  const Coarse range = fixed::rescale<std::ratio<1, 16>>(fixed::bind<P>(s.range, stl).read());
+  const Coarse rise = fixed::rescale<std::ratio<1, 16>>(fixed::bind<P>(cell::IHCG, stl) - fixed::bind<P>(s.h_station, stl));
+  auto HOR = fixed::bind<P>(s.horizontal, stl);
+  HOR = fixed::rescale<std::ratio<1, 4>>(square_root<Coarse>(range * range - rise * rise));
+  const auto horizontal = HOR.read();
+  const auto along = fixed::relabel<std::ratio<1, 4>, fixed::unit::ft>(fixed::narrow(fixed::shift_right<15>(horizontal * COS.read())));
+  const auto across = fixed::relabel<std::ratio<1, 4>, fixed::unit::ft>(fixed::narrow(fixed::shift_right<15>(horizontal * SIN.read())));
+  fixed::bind<P>(s.x_fix, stl) = fixed::bind<P>(s.x_station, stl) + Distance<P>(along);
+  fixed::bind<P>(s.y_fix, stl) = fixed::bind<P>(s.y_station, stl) + Distance<P>(across);
+}
+
+}  // namespace detail
+
 template <fixed::policy P>
 void tacan(fixed::CellBlock stl) {
   using namespace fixed::literals;
   namespace cell = sharp::stl;
-  using Coarse = fixed::Scaled<std::ratio<1, 16>, fixed::unit::ft, P>;  // 16 ft counts for the squares
   const fixed::RoutineScope<P> routine{kTacanRoutine};
   if (!(fixed::bind<P>(cell::IDS12, stl) == 0_c) || !(fixed::bind<P>(cell::IDS13, stl) == 0_c)) return;
-  const auto beta = detail::within_half_turn(fixed::bind<P>(cell::ITCBRG, stl) - fixed::bind<P>(cell::IRWHDG, stl));
-  const auto [sine, cosine] = detail::sincos<P>(beta);
-  auto ITCSIN = fixed::bind<P>(cell::ITCSIN, stl);
-  auto ITCCOS = fixed::bind<P>(cell::ITCCOS, stl);
-  ITCSIN = sine;
-  ITCCOS = cosine;
-  const Coarse range = fixed::rescale<std::ratio<1, 16>>(fixed::bind<P>(cell::ITCRNG, stl).read());
-  const Coarse rise = fixed::rescale<std::ratio<1, 16>>(fixed::bind<P>(cell::IHCG, stl) - fixed::bind<P>(cell::IHTAC, stl));
-  auto ITCHOR = fixed::bind<P>(cell::ITCHOR, stl);
-  ITCHOR = fixed::rescale<std::ratio<1, 4>>(detail::square_root<Coarse>(range * range - rise * rise));
-  const auto horizontal = ITCHOR.read();
-  using Distance = detail::Distance<P>;
-  const auto along = fixed::relabel<std::ratio<1, 4>, fixed::unit::ft>(fixed::narrow(fixed::shift_right<15>(horizontal * ITCCOS.read())));
-  const auto across = fixed::relabel<std::ratio<1, 4>, fixed::unit::ft>(fixed::narrow(fixed::shift_right<15>(horizontal * ITCSIN.read())));
-  fixed::bind<P>(cell::IXTCN, stl) = fixed::bind<P>(cell::IXTAC, stl) + Distance(along);
-  fixed::bind<P>(cell::IYTCN, stl) = fixed::bind<P>(cell::IYTAC, stl) + Distance(across);
+  detail::station_fix<P>(stl, {cell::ITCBRG, cell::ITCRNG, cell::IXTAC, cell::IYTAC, cell::IHTAC, cell::ITCSIN,
+                               cell::ITCCOS, cell::ITCHOR, cell::IXTCN, cell::IYTCN});
 }
 
 template <fixed::policy P>
@@ -346,6 +374,8 @@ void vldnav(fixed::CellBlock stl) {
     INAVSL = Selection::template from_counts<kMls>();
   } else if (tacan) {
     INAVSL = Selection::template from_counts<kTacan>();
+  } else if (!(fixed::bind<P>(cell::IVOROK, stl) == 0_c)) {  // vor: VORTRY's VOR/DME (vor.hpp)
+    INAVSL = Selection::template from_counts<kVorDme>();
   } else {
     INAVSL = Selection::template from_counts<kDeadReckoning>();
     IDRFLG = set_discrete<fixed::value_t<decltype(IDRFLG)>>();

@@ -16,6 +16,7 @@
 #include "avionics-fixed/latint.hpp"
 #include "avionics-fixed/limit.hpp"
 #include "avionics-fixed/pitch.hpp"
+#include "avionics-fixed/program_approach.hpp"
 #include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
@@ -268,6 +269,7 @@ harness::Program build() {
   append(p.frame, p.routines, navigation_area());
   append(p.frame, p.routines, modes_area());
   append(p.frame, p.routines, vertical_area());
+  append(p.frame, p.routines, approach_area());
   append(p.frame, p.routines, lateral_area());
   for (std::string_view name : {"PITATT", "ROLATT", "PITSAS", "RYSAS"}) p.frame.push_back(name);
   append(p.frame, p.routines, speed_area());
@@ -333,7 +335,7 @@ harness::RoutineSpec spec(std::string_view name, std::string_view description,
 
 std::vector<std::pair<int, double>> block_data() {
   std::vector<std::pair<int, double>> all = attitude_block_data();
-  for (Area (*area)() : {&navigation_area, &modes_area, &vertical_area, &lateral_area, &speed_area}) {
+  for (Area (*area)() : {&navigation_area, &modes_area, &vertical_area, &approach_area, &lateral_area, &speed_area}) {
     const std::vector<std::pair<int, double>> gains = area().block_data;
     all.insert(all.end(), gains.begin(), gains.end());
   }

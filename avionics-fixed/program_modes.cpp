@@ -16,7 +16,7 @@ using harness::cells;
 constexpr Files kModes{"avionics-float/modes.cpp", "avionics-fixed/modes.hpp", "avionics-1819/modes.s"};
 constexpr double kMode = -1, kOperate = 1;
 constexpr double kOn = -1, kStandby = 1;  // IONSTB; 0 is off
-constexpr double kHighestMode = 16;
+constexpr double kHighestMode = 17;  // the flare (docs/approach.md)
 
 harness::RoutineSpec modeil() {
   harness::RoutineSpec r =
@@ -38,7 +38,8 @@ harness::RoutineSpec apexec() {
            "Arm and engage: the mode words IPMODE, IRMODE, IATENG from the armed modes, the go-around, the "
            "altitude capture reversion and the interlocks (section 3.3 (7))",
            &fl::apexec, SHARP_FIXED_FORM(fx::apexec), kModes);
-  r.inputs = {cells(cell::IONSTB, kOn, kStandby), cells(cell::IAPEN, kDiscrete, 0), cells(cell::IDS08, kDiscrete, 0)};
+  r.inputs = {cells(cell::IONSTB, kOn, kStandby), cells(cell::IAPEN, kDiscrete, 0), cells(cell::IDS08, kDiscrete, 0),
+              cells(cell::IEXFLR, kDiscrete, 0), cells(cell::IGSOFF, kDiscrete, 0)};
   r.state = {cells(cell::IPMODE, 0, kHighestMode), cells(cell::IRMODE, 0, kHighestMode),
              cells(cell::IATENG, 0, kHighestMode), cells(cell::IGAARM, kDiscrete, 0),
              cells(cell::IPARM, 0, kHighestMode),  cells(cell::IRARM, 0, kHighestMode),

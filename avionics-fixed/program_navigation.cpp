@@ -11,6 +11,7 @@
 #include "avionics-fixed/navigation.hpp"
 #include "avionics-fixed/program_ils.hpp"
 #include "avionics-fixed/program_navfilter.hpp"
+#include "avionics-fixed/program_vor.hpp"
 #include "avionics-fixed/program_wind.hpp"
 #include "avionics-fixed/registration.hpp"
 #include "avionics-float/navigation.hpp"
@@ -31,6 +32,12 @@ constexpr Files kNavigation{"avionics-float/navigation.cpp", "avionics-fixed/nav
 constexpr std::string_view kTangentTruncation =
     "TANGNT truncates x, s and each Horner step toward zero (a count each), and 20626 counts per rad rounds "
     "20626.48: up to 4 counts of 2**-16";
+// Found in the closed loop at the azimuth's coverage edge (examples/navigation/tacan-to-mls.toml).
+constexpr std::string_view kTangentSeries =
+    "TANGNT's 9th-order series leaves out 1382 x**11 / 155925 and beyond: half a count at 30 deg, 17 counts at "
+    "the azimuth's +-40 deg coverage edge; with the truncations' 4: 22 counts of 2**-16";
+constexpr std::string_view kTangentSeriesSquared =
+    "A = 1 + tan**2 AZ + tan**2 EL carries the tangent's: 2 tan 40 deg x 22 + 4 = 40 counts";
 constexpr std::string_view kQuadraticTruncation =
     "A and the partial products R A and D A are truncated to the count; TE's counts reach D and B through the "
     "elevation run: a few counts of 1/4 ft";
@@ -45,7 +52,7 @@ harness::RoutineSpec sblgsn() {
            "the corrected scaling",
            &fl::sblgsn, SHARP_FIXED_FORM(fx::sblgsn), kNavigation);
   r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IELVAL, kDiscrete, 0),
-              cells(cell::IDMVAL, kDiscrete, 0), cells(cell::IAZMLS, -30, 30),
+              cells(cell::IDMVAL, kDiscrete, 0), cells(cell::IAZMLS, -40, 40),
               cells(cell::IELMLS, 1, 12),        cells(cell::IDMMLS, 1500, 60000),
               cells(cell::IXMAZ),                cells(cell::IYMAZ),
               cells(cell::IHMAZ),                cells(cell::IXMEL),
@@ -54,8 +61,8 @@ harness::RoutineSpec sblgsn() {
                cells(cell::ISBB),   cells(cell::ISBS),   cells(cell::IXMLS), cells(cell::IYMLS),
                cells(cell::IDS14)};
   r.state = {cells(cell::IHMLS, 0, 2000)};
-  r.tolerances = {{"ITANAZ", 4, kTangentTruncation},   {"ITANEL", 4, kTangentTruncation},
-                  {"ISBA", 4, kTangentTruncation},     {"ISBD", 2, kQuadraticTruncation},
+  r.tolerances = {{"ITANAZ", 22, kTangentSeries},      {"ITANEL", 4, kTangentTruncation},
+                  {"ISBA", 40, kTangentSeriesSquared},     {"ISBD", 2, kQuadraticTruncation},
                   {"ISBB", 2, kQuadraticTruncation},   {"ISBS", 3, kQuadraticTruncation},
                   {"IXMLS", 3, kQuadraticTruncation},  {"IYMLS", 4, kQuadraticTruncation},
                   {"IHMLS", 25, kHeightTruncation}};
@@ -98,7 +105,8 @@ harness::RoutineSpec vldnav() {
   r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IDMVAL, kDiscrete, 0),
               cells(cell::IDS12, kDiscrete, 0),  cells(cell::IDS13, kDiscrete, 0),
               cells(cell::IMLSDL, 0, 60),
-              cells(cell::IILSSL, kDiscrete, 0),  cells(cell::IILSOK, kDiscrete, 0)};  // nav-ils
+              cells(cell::IILSSL, kDiscrete, 0),  cells(cell::IILSOK, kDiscrete, 0),  // nav-ils
+              cells(cell::IVOROK, kDiscrete, 0)};  // vor
   r.outputs = {cells(cell::IMLSOK), cells(cell::ITACOK), cells(cell::INAVSL), cells(cell::IDRFLG)};
   r.state = {cells(cell::IMLSTM, 0, 60)};
   return r;
@@ -137,13 +145,19 @@ Area navigation_area() {
   for (const auto& value : wind_block_data()) block_data.push_back(value);
   // nav-ils: VHFILS and SBILS (program_ils.cpp) between TACAN and VLDNAV, which selects the ILS.
   for (const auto& value : ils_block_data()) block_data.push_back(value);
-  // nav-filter: DIRCOS INERAC INERGM (program_navfilter.cpp) after AIRACC, before WIND. COMFIL belongs
-  // between INERAC and INERGM once the closed-loop comparisons allow for it (docs/navigation.md, "COMFIL").
+  // nav-filter: DIRCOS INERAC COMFIL INERGM (program_navfilter.cpp) after AIRACC, before WIND.
   for (const auto& value : navfilter_block_data()) block_data.push_back(value);
-  return {{sblgsn(), tacan(), vhfils(), sbils(), vldnav(), airacc_routine(), dircos_routine(), inerac_routine(),
-           inergm_routine(), wind_routine(), ilswnd_routine()},
-          {"SBLGSN", "TACAN", "VHFILS", "SBILS", "VLDNAV", "AIRACC", "DIRCOS", "INERAC", "INERGM", "WIND",
-           "ILSWND"},
+  // vor: VORTAC VORTRY VORDME (program_vor.cpp) after TACAN, before VLDNAV, which selects the VOR/DME.
+  for (const auto& value : vor_block_data()) block_data.push_back(value);
+  std::vector<harness::RoutineSpec> routines = {
+      sblgsn(),         tacan(),          vortac_routine(), vortry_routine(), vordme_routine(),
+      vhfils(),         sbils(),          vldnav(),         airacc_routine(), dircos_routine(),
+      inerac_routine(), comfil_routine(), inergm_routine(), wind_routine(),   ilswnd_routine()};
+  // COMFIL's and INERGM's closed-loop tolerances follow from the fix routines' (program_navfilter.cpp).
+  derive_loop_tolerances(routines, block_data);
+  return {std::move(routines),
+          {"SBLGSN", "TACAN", "VORTAC", "VORTRY", "VORDME", "VHFILS", "SBILS", "VLDNAV", "AIRACC", "DIRCOS", "INERAC",
+           "COMFIL", "INERGM", "WIND", "ILSWND"},
           block_data};
 }
 

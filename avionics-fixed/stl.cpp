@@ -59,7 +59,10 @@ std::vector<common::CellSpec> specs() {
 #include "avionics-fixed/stl_navigation_cells.def"
 #include "avionics-fixed/stl_ils_cells.def"  // nav-ils: the ILS cells
 #include "avionics-fixed/stl_wind_cells.def"  // nav-wind: AIRACC, WIND, ILSWND (issue 7)
+#include "avionics-fixed/stl_vor_cells.def"  // vor: VORDME, VORTAC, VORTRY (issue 7)
 #include "avionics-fixed/stl_navfilter_cells.def"
+#include "avionics-fixed/stl_guidance_cells.def"  // traj: the reference trajectory (issue 8)
+#include "avionics-fixed/stl_approach_cells.def"  // approach: glide slope and flare (issue 8)
 #include "avionics-fixed/stl_user_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY

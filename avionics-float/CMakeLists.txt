@@ -1,8 +1,10 @@
 # sharp_avionics_float: the float (NEWFL) forms of the avionics routines, in physical units
 # (docs/routines.md). Headers are included as "avionics-float/<name>.hpp" from the repository root.
 add_library(sharp_avionics_float
+  approach.cpp
   clock.cpp
   engage.cpp
+  guidance.cpp
   hold.cpp
   ils.cpp
   input.cpp
@@ -17,6 +19,7 @@ add_library(sharp_avionics_float
   roll.cpp
   speed.cpp
   vertical.cpp
+  vor.cpp
   wind.cpp
   # sharp new-routine: NEWFL sources above this line (docs/new-routine.md)
   )

@@ -8,19 +8,21 @@
 namespace sharp::avionics_float {
 namespace {
 
-constexpr double kIasHold = 3, kAltitudeSelect = 7, kAltitudeHold = 6, kHeadingHold = 9, kGoAround = 16;
+constexpr double kIasHold = 3, kAltitudeSelect = 7, kAltitudeHold = 6, kHeadingHold = 9, kGlideslope = 14,
+                 kGoAround = 16, kFlare = 17;
 
 // The buttons MODEIL takes, in the order it reads them (the higher mode of an axis wins), with the
 // arm word of their axis.
 enum class Axis { speed, vertical, lateral };
-constexpr std::array<std::pair<int, Axis>, 8> kPresses{{{3, Axis::speed},
+constexpr std::array<std::pair<int, Axis>, 9> kPresses{{{3, Axis::speed},
                                                         {4, Axis::speed},
                                                         {6, Axis::vertical},
                                                         {7, Axis::vertical},
                                                         {8, Axis::vertical},
                                                         {9, Axis::lateral},
                                                         {10, Axis::vertical},
-                                                        {11, Axis::lateral}}};
+                                                        {11, Axis::lateral},
+                                                        {14, Axis::vertical}}};
 
 double& arm_of(FloatBlock c, Axis axis) {
   switch (axis) {
@@ -42,6 +44,10 @@ void autothrottle_mode(FloatBlock c) {
   }
   if (at(c, stl::IPMODE) == kGoAround) {
     engaged = kGoAround;
+    return;
+  }
+  if (at(c, stl::IPMODE) == kFlare) {
+    engaged = 0;  // the flare: the throttle held
     return;
   }
   double& armed = at(c, stl::IATARM);
@@ -106,6 +112,12 @@ void apexec(FloatBlock c) {
     at(c, stl::IALCAP) = 0;
   }
   if (pitch == kAltitudeSelect && at(c, stl::IALCAP) != 0) pitch = kAltitudeHold;
+  if (pitch == kGlideslope) {
+    if (at(c, stl::IEXFLR) != 0)
+      pitch = kFlare;
+    else if (at(c, stl::IGSOFF) != 0)
+      pitch = 0;
+  }
   if (roll_arm != 0) {
     roll = roll_arm;
     roll_arm = 0;

@@ -164,9 +164,15 @@ void comfil(FloatBlock c) {
     reckon_axis(c, 2, at(c, cell::IYNAV), at(c, cell::IYDNAV), at(c, cell::IVYAIR), at(c, cell::IWNDY));
     return;
   }
-  const bool mls = navaid == fx::kMls, tacan = navaid == fx::kTacan;
-  const double x_fix = mls ? at(c, cell::IXMLS) : (tacan ? at(c, cell::IXTCN) : at(c, cell::IXILS));
-  const double y_fix = mls ? at(c, cell::IYMLS) : (tacan ? at(c, cell::IYTCN) : at(c, cell::IYILS));
+  const bool mls = navaid == fx::kMls, tacan = navaid == fx::kTacan, vor = navaid == fx::kVorDme;  // vor
+  const double x_fix = mls     ? at(c, cell::IXMLS)
+                       : tacan ? at(c, cell::IXTCN)
+                       : vor   ? at(c, cell::IXVDM)
+                               : at(c, cell::IXILS);
+  const double y_fix = mls     ? at(c, cell::IYMLS)
+                       : tacan ? at(c, cell::IYTCN)
+                       : vor   ? at(c, cell::IYVDM)
+                               : at(c, cell::IYILS);
   double ex = limited(x_fix - at(c, cell::IXNAV), kDifferenceLimitFt);
   double ey = limited(y_fix - at(c, cell::IYNAV), kDifferenceLimitFt);
   if (horizontal_switch) {
@@ -177,7 +183,7 @@ void comfil(FloatBlock c) {
   ey = limited(faded(c, at(c, cell::INAVFH), ey), kResidualLimitFt);
   element(c, cell::INERR, 1) = ex;
   element(c, cell::INERR, 2) = ey;
-  const Gains k = gains(c, mls ? fx::kGainsMls : (tacan ? fx::kGainsTacan : fx::kGainsIls));
+  const Gains k = gains(c, mls ? fx::kGainsMls : (tacan || vor ? fx::kGainsTacan : fx::kGainsIls));  // vor: TACAN's
   filter_axis(c, 1, at(c, cell::IXNAV), at(c, cell::IXDNAV), at(c, cell::IAXNAV), ex, k);
   filter_axis(c, 2, at(c, cell::IYNAV), at(c, cell::IYDNAV), at(c, cell::IAYNAV), ey, k);
 }

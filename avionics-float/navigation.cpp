@@ -54,18 +54,23 @@ void sblgsn(FloatBlock c) {
   at(c, cell::IHMLS) = at(c, cell::IHMEL) + horizontal * at(c, cell::ITANEL);
 }
 
-void tacan(FloatBlock c) {
-  if (at(c, cell::IDS12) != 0 || at(c, cell::IDS13) != 0) return;
-  double beta = at(c, cell::ITCBRG) - at(c, cell::IRWHDG);
+void station_fix(FloatBlock c, const StationCells& s) {
+  double beta = at(c, s.bearing) - at(c, cell::IRWHDG);
   if (beta > 180) beta -= 360;
   if (beta < -180) beta += 360;
-  at(c, cell::ITCSIN) = std::sin(beta / kDegPerRad);
-  at(c, cell::ITCCOS) = std::cos(beta / kDegPerRad);
-  const double range = at(c, cell::ITCRNG), rise = at(c, cell::IHCG) - at(c, cell::IHTAC);
+  at(c, s.sine) = std::sin(beta / kDegPerRad);
+  at(c, s.cosine) = std::cos(beta / kDegPerRad);
+  const double range = at(c, s.range), rise = at(c, cell::IHCG) - at(c, s.h_station);
   const double horizontal = std::sqrt(std::max(0.0, range * range - rise * rise));
-  at(c, cell::ITCHOR) = horizontal;
-  at(c, cell::IXTCN) = at(c, cell::IXTAC) + horizontal * at(c, cell::ITCCOS);
-  at(c, cell::IYTCN) = at(c, cell::IYTAC) + horizontal * at(c, cell::ITCSIN);
+  at(c, s.horizontal) = horizontal;
+  at(c, s.x_fix) = at(c, s.x_station) + horizontal * at(c, s.cosine);
+  at(c, s.y_fix) = at(c, s.y_station) + horizontal * at(c, s.sine);
+}
+
+void tacan(FloatBlock c) {
+  if (at(c, cell::IDS12) != 0 || at(c, cell::IDS13) != 0) return;
+  station_fix(c, {cell::ITCBRG, cell::ITCRNG, cell::IXTAC, cell::IYTAC, cell::IHTAC, cell::ITCSIN, cell::ITCCOS,
+                  cell::ITCHOR, cell::IXTCN, cell::IYTCN});
 }
 
 void vldnav(FloatBlock c) {
@@ -84,6 +89,8 @@ void vldnav(FloatBlock c) {
     at(c, cell::INAVSL) = avionics_fixed::kMls;
   } else if (tacan) {
     at(c, cell::INAVSL) = avionics_fixed::kTacan;
+  } else if (at(c, cell::IVOROK) != 0) {  // vor: VORTRY's VOR/DME (avionics-float/vor.cpp)
+    at(c, cell::INAVSL) = avionics_fixed::kVorDme;
   } else {
     at(c, cell::INAVSL) = avionics_fixed::kDeadReckoning;
     at(c, cell::IDRFLG) = kSet;

@@ -60,6 +60,10 @@ void Airfield::validate() const {
   require_positive("TACAN range limit", tacan.range_max_ft);
   require_positive("TACAN cone of confusion", tacan.cone_of_confusion_rad);
   require_at_most("TACAN cone of confusion", tacan.cone_of_confusion_rad, std::numbers::pi / 2);
+  require_position("VOR/DME station", vor.position_ft);
+  require_positive("VOR/DME range limit", vor.range_max_ft);
+  require_positive("VOR/DME cone of confusion", vor.cone_of_confusion_rad);
+  require_at_most("VOR/DME cone of confusion", vor.cone_of_confusion_rad, std::numbers::pi / 2);
   validate_antenna("ILS localizer antenna", ils.localizer);
   validate_antenna("ILS glide-slope antenna", ils.glideslope);
   require_positive("ILS glide path angle", ils.glide_path_rad);
@@ -81,6 +85,12 @@ Airfield stoland_airfield() {
   f.mls.elevation[kEl2] = antenna({0, 400, -5}, 40, 0.9, 15, 20);
   f.mls.elevation[kEl3] = antenna({1200, 400, -3}, 20, 0, 10, 3);
   f.tacan.position_ft = {1000, -2000, -15};
+  // vor: a VORTAC, the VOR/DME on the TACAN's site (the report's "TACAN (VOR/DME)" station, section
+  // 3.1). A VOR's cone of confusion is wider than a TACAN's: 50 deg; the DME's range 130 nmi (an
+  // en-route VOR's service volume is 130 nmi at 18000 ft: no limit in the terminal area).
+  f.vor.position_ft = f.tacan.position_ft;
+  f.vor.cone_of_confusion_rad = 50 * kRadPerDeg;
+  f.vor.range_max_ft = 130 * kFtPerNmi;
   // The localizer at the MLS azimuth/DME site (SBILS ranges on that DME); ICAO coverage: +-35 deg to
   // 17 nmi, up to 7 deg. The glide slope abeam the GPIP, 400 ft left (EL2 is right), on the runway's
   // -6 deg path; 0.45 to 1.75 of the path angle, 10 nmi. ICAO's +-8 deg are about the path's centre

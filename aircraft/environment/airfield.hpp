@@ -72,6 +72,10 @@ struct Airfield {
   double runway_heading_mag_rad = 0;  // runway x axis, from magnetic north
   MlsSites mls;
   TacanSite tacan;
+  // vor: the VOR/DME station, the same bearing-and-range geometry as a TACAN's (VOR radial, DME slant
+  // range). At the TACAN's site it is a VORTAC (docs/navigation.md, "VOR/DME: VORDME, VORTAC, VORTRY").
+  TacanSite vor;
+  bool vortac() const { return vor.position_ft == tacan.position_ft; }
   IlsSites ils;
 
   void validate() const;  // throws sharp::Error naming the bad field

@@ -25,6 +25,12 @@ struct NavaidOutage {
   bool covers(double time_s) const { return time_s >= start_s && time_s < end_s; }
 };
 
+// vor: a loss of one navaid's stations (its receivers' flags clear) over its own window, besides the
+// loss of all of them above.
+struct NavaidOutages {
+  std::optional<NavaidOutage> mls, tacan, vor;
+};
+
 struct EnvironmentConfig {
   random::Seed seed;
   Airfield airfield = stoland_airfield();
@@ -32,15 +38,18 @@ struct EnvironmentConfig {
   TurbulenceConfig turbulence;   // ITURB; off by default
   MlsErrors mls = MlsErrors::reconstructed();
   TacanErrors tacan;
+  TacanErrors vor = vor_dme_errors();  // vor: the VOR/DME station's
   std::optional<IlsErrors> ils;  // empty: CAT I on the airfield's ILS (IlsErrors::of_category)
   SensorErrors sensors;          // exact by default
   std::optional<NavaidOutage> navaid_outage;  // none by default
+  NavaidOutages outages;                      // vor: per navaid; none by default
 };
 
 // What the 8400 side hands the avionics each cycle.
 struct AvionicsInputs {
   MlsSignals mls;
   TacanSignals tacan;
+  TacanSignals vor;  // vor: the VOR radial (IDS02) and the DME (IDS01)
   IlsSignals ils;
   SensorOutputs sensors;
 };
@@ -67,9 +76,11 @@ class Environment {
   Windc windc_;
   Navmls mls_;
   Vortc tacan_;
+  Vortc vor_;
   Vhfils ils_;
   Sensors sensors_;
   std::optional<NavaidOutage> navaid_outage_;
+  NavaidOutages outages_;
 };
 
 }  // namespace sharp::aircraft::environment

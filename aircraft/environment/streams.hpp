@@ -24,6 +24,8 @@ inline constexpr random::StreamId kTacanBearing = stream_id("tacan.bearing");
 inline constexpr random::StreamId kTacanRange = stream_id("tacan.range");
 inline constexpr random::StreamId kIlsLocalizer = stream_id("ils.localizer");
 inline constexpr random::StreamId kIlsGlideslope = stream_id("ils.glideslope");
+inline constexpr random::StreamId kVorBearing = stream_id("vor.bearing");  // vor: the VOR/DME receivers
+inline constexpr random::StreamId kVorRange = stream_id("vor.range");
 // Sensor channels: accelerometers x, y, z (0-2), attitude phi, theta, psi (3-5), body rates p, q, r
 // (6-8), heading (9), radar altitude (10).
 inline constexpr int kSensorChannels = 11;
@@ -33,11 +35,12 @@ inline constexpr random::StreamId sensor(int channel) {
 
 namespace detail {
 constexpr bool all_distinct() {
-  constexpr std::size_t kNamed = 12;
+  constexpr std::size_t kNamed = 14;
   std::array<std::uint64_t, kNamed + kSensorChannels> ids{
       kTurbulenceU.value, kTurbulenceV.value, kTurbulenceW.value, kTurbulenceP.value,
       kMlsAzimuth.value,  kMlsDme.value,      kMlsEl2.value,      kMlsEl3.value,
-      kTacanBearing.value, kTacanRange.value, kIlsLocalizer.value, kIlsGlideslope.value};
+      kTacanBearing.value, kTacanRange.value, kIlsLocalizer.value, kIlsGlideslope.value,
+      kVorBearing.value,  kVorRange.value};
   for (int i = 0; i < kSensorChannels; ++i) ids[kNamed + static_cast<std::size_t>(i)] = sensor(i).value;
   std::sort(ids.begin(), ids.end());
   return std::adjacent_find(ids.begin(), ids.end()) == ids.end();

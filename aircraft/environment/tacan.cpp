@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "aircraft/environment/checks.hpp"
 #include "aircraft/environment/streams.hpp"
 #include "aircraft/environment/wind.hpp"
@@ -47,10 +49,10 @@ TacanView evaluate(const TacanSite& site, double runway_heading_mag_rad, double 
 
 }  // namespace
 
-void TacanErrors::validate() const {
-  bearing_spec(*this).validate("TACAN bearing (GBIAS, VAKGRD, SIGC, OMEGAL)");
-  range_spec(*this).validate("TACAN range (DMBIAS, DMEB, OMEGAS)");
-  require_positive("TACAN noise update interval DT12", dt12_s);
+void TacanErrors::validate(std::string_view station) const {
+  bearing_spec(*this).validate(fmt::format("{} bearing (GBIAS, VAKGRD, SIGC, OMEGAL)", station));
+  range_spec(*this).validate(fmt::format("{} range (DMBIAS, DMEB, OMEGAS)", station));
+  require_positive(fmt::format("{} noise update interval DT12", station), dt12_s);
 }
 
 TacanView view_from(const TacanSite& site, double runway_heading_mag_rad,
@@ -58,15 +60,29 @@ TacanView view_from(const TacanSite& site, double runway_heading_mag_rad,
   return evaluate(site, runway_heading_mag_rad, std::tan(site.cone_of_confusion_rad), receiver_ft);
 }
 
+TacanErrors vor_dme_errors() {
+  TacanErrors e;
+  e.vakgrd_deg = 0.5;
+  e.sigc_deg = 0.5;
+  e.omegal_rps = 0.05;  // tau 20 s
+  e.dmeb_ft = 600;
+  e.omegas_rps = 0.5;
+  return e;
+}
+
 Vortc::Vortc(const TacanSite& site, double runway_heading_mag_rad, const TacanErrors& errors,
              random::Seed seed)
+    : Vortc(site, runway_heading_mag_rad, errors, seed, {"TACAN", streams::kTacanBearing, streams::kTacanRange}) {}
+
+Vortc::Vortc(const TacanSite& site, double runway_heading_mag_rad, const TacanErrors& errors,
+             random::Seed seed, const StationStreams& streams)
     : site_(site),
       runway_heading_rad_(runway_heading_mag_rad),
       tan_cone_(std::tan(site.cone_of_confusion_rad)),
       dt12_s_(errors.dt12_s) {
-  errors.validate();
-  bearing_ = ErrorModel(bearing_spec(errors), seed, streams::kTacanBearing, errors.inois4);
-  range_ = ErrorModel(range_spec(errors), seed, streams::kTacanRange, errors.inois5);
+  errors.validate(streams.name);
+  bearing_ = ErrorModel(bearing_spec(errors), seed, streams.bearing, errors.inois4);
+  range_ = ErrorModel(range_spec(errors), seed, streams.range, errors.inois5);
 }
 
 TacanSignals Vortc::generate(const Eigen::Vector3d& receiver_ft, double dt_s) {

@@ -7,6 +7,8 @@
 // with nu0 ~ N(0, 1) drawn once per run (the ground station's alignment error) and the noise updated
 // every DT12 seconds and held between updates.
 
+#include <string_view>
+
 #include <Eigen/Core>
 
 #include "aircraft/environment/airfield.hpp"
@@ -27,7 +29,22 @@ struct TacanErrors {
   bool inois4 = true;        // INOIS4: bearing noise on
   bool inois5 = true;        // INOIS5: range noise on
 
-  void validate() const;
+  // The errors name the station: "TACAN", or "VOR/DME" for the VOR/DME's (vor).
+  void validate(std::string_view station = "TACAN") const;
+};
+
+// vor: a VOR/DME station's errors in the same eight terms (the radial in place of the TACAN bearing,
+// the DME in place of its range). The VOR radial: +-1.4 deg at 2 sigma (ICAO Annex 10's and the
+// FAA's VOR system accuracy, as commonly cited), split into the ground station's alignment (VAKGRD
+// 0.5 deg per run) and a Gauss-Markov bend (SIGC 0.5 deg, 20 s: gnc-notes C5's VOR tau); RSS 0.71
+// deg. The DME: an older DME/N's 0.1-0.2 nmi at 2 sigma, taken at its worse end: 600 ft (0.1 nmi) of
+// Gauss-Markov noise at 0.5 rad/s. docs/navigation.md, "VOR/DME: VORDME, VORTAC, VORTRY".
+TacanErrors vor_dme_errors();
+
+// One station's name (in its errors) and the random streams of its two channels.
+struct StationStreams {
+  std::string_view name;
+  random::StreamId bearing, range;
 };
 
 struct TacanSignals {
@@ -50,6 +67,10 @@ TacanView view_from(const TacanSite& site, double runway_heading_mag_rad,
 
 class Vortc {
  public:
+  // A station on its own streams: the VOR/DME's (vor).
+  Vortc(const TacanSite& site, double runway_heading_mag_rad, const TacanErrors& errors,
+        random::Seed seed, const StationStreams& streams);
+  // The TACAN, on its streams.
   Vortc(const TacanSite& site, double runway_heading_mag_rad, const TacanErrors& errors,
         random::Seed seed);
 

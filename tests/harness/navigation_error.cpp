@@ -36,13 +36,20 @@ const Program& program_with_comfil() {
   return p;
 }
 
-// The same without COMFIL: nothing declares the navigation estimate.
+// The same without COMFIL and the routines that read its estimate (PAMLS): nothing declares it.
 const Program& program_without_comfil() {
   static const Program p = [] {
     Program program = program_with_comfil();
     program.name = "STOLAND without COMFIL";
-    std::erase_if(program.routines, [](const RoutineSpec& r) { return r.name == "COMFIL"; });
-    std::erase(program.frame, "COMFIL");
+    const auto names_estimate = [](const RoutineSpec& r) {
+      for (const auto* list : {&r.inputs, &r.outputs, &r.state})
+        for (const CellRange& range : *list)
+          if (range.name == "IXNAV") return true;
+      return false;
+    };
+    for (const RoutineSpec& r : program.routines)
+      if (names_estimate(r)) std::erase(program.frame, r.name);
+    std::erase_if(program.routines, names_estimate);
     return program;
   }();
   return p;

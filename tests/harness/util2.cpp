@@ -54,8 +54,8 @@ TEST_CASE("UTIL2 writes the B-1 cells at their scales", "[util2]") {
   };
   CHECK(names(util2.outputs()) == std::vector<std::string>{"IDELCS", "IDLACS", "IDLRCS", "IDLTQC", "IDLFCS"});
   // B-1 and INPUT's 24, ITAS (nav-wind), the ILS's 4 (nav-ils), the MLS, TACAN and radar altimeter's 12
-  // (nav-filter).
-  CHECK(util2.inputs().size() == 41);
+  // (nav-filter), the VOR/DME's 4 (vor).
+  CHECK(util2.inputs().size() == 45);
 }
 
 TEST_CASE("the flaps follow IDLFCS only when the scenario couples them to the avionics", "[util2]") {

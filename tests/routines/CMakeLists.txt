@@ -2,7 +2,10 @@ sharp_test(test_routines fixture.cpp equivalence.cpp behaviour.cpp executive.cpp
            ils.cpp
            wind.cpp dead_reckoning.cpp
            navfilter.cpp
-           navigation_loop.cpp
+           navigation_loop.cpp navigation_scenarios.cpp
+           vor.cpp
+           guidance.cpp
+           approach.cpp
            # sharp new-routine: tests above this line (docs/new-routine.md)
            LIBS sharp_program sharp_asm sharp_emu fmt::fmt)
 target_include_directories(test_routines PRIVATE ${PROJECT_SOURCE_DIR})

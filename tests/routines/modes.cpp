@@ -199,14 +199,15 @@ TEST_CASE("two presses on one axis in a frame: the higher mode wins; a new press
   CHECK(modes(b).throttle == 3);
 }
 
-TEST_CASE("the guidance modes' presses are kept for the issues that engage them; nothing engages", "[modes]") {
+TEST_CASE("the guidance modes' presses are kept for the issues that engage them; the MLS button engages the glide slope", "[modes]") {
   Emulated emulated;
   Block b = on_without_defaults(emulated);
   for (int mode : {1, 2, 5, 12, 13, 14, 15}) set(b, button(mode), kSet);
   frame(emulated, b);
   frame(emulated, b);
-  for (int mode : {1, 2, 5, 12, 13, 14, 15}) CHECK(physical(b, button(mode)) == kSet);
-  CHECK(modes(b).pitch == 0);
+  for (int mode : {1, 2, 5, 12, 13, 15}) CHECK(physical(b, button(mode)) == kSet);
+  CHECK(physical(b, button(14)) == 0);  // taken: docs/approach.md
+  CHECK(modes(b).pitch == 14);
   CHECK(modes(b).roll == 0);
   CHECK(modes(b).throttle == 3);
 }

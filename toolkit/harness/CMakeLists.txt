@@ -2,7 +2,7 @@
 # the aircraft interface UTIL2, the scenario runner, the comparison document, equivalence and audit.
 find_package(tomlplusplus REQUIRED)
 add_library(sharp_harness form.cpp routine.cpp cells.cpp configuration.cpp avionics.cpp util2.cpp scenario.cpp navaid_errors.cpp run.cpp compare.cpp
-            equiv.cpp audit.cpp budget.cpp)
+            equiv.cpp audit.cpp budget.cpp waypoints.cpp)
 target_include_directories(sharp_harness PUBLIC ${PROJECT_SOURCE_DIR}/toolkit)
 target_compile_definitions(sharp_harness PRIVATE SHARP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(sharp_harness

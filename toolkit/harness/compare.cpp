@@ -64,6 +64,8 @@ const Exception* explaining(const RunResult& r, const ConfigRun& a, std::size_t 
   return nullptr;
 }
 
+std::string_view why_of(const Tolerance& t) { return t.loop_lsb > t.lsb ? t.loop_why : t.why; }
+
 json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.compared_cells()[ia];
   const ConfigRun& b = r.compared_cells()[ib];
@@ -80,9 +82,15 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
     const Tolerance* declared = r.program->tolerance(r.cells[i]);
     const double tol_lsb = exact                       ? 0.0
                            : named != tol.cells.end() ? named->second
-                           : declared                 ? std::max(declared->lsb, tol.lsb)
+                           : declared                 ? std::max({declared->lsb, declared->loop_lsb, tol.lsb})
                                                       : tol.lsb;
-    Difference d = difference(frames, tol_lsb * lsb, [&](std::size_t k) { return a.at(k, i, n) - b.at(k, i, n); });
+    // An angle in degrees differs the short way round: a heading of 359.9 against 0.1 (IPSIA is 0..360)
+    // is 0.2 deg apart, and no two forms' angles differ by half a turn within any tolerance.
+    const bool angle = spec && spec->unit == "deg";
+    Difference d = difference(frames, tol_lsb * lsb, [&](std::size_t k) {
+      const double e = a.at(k, i, n) - b.at(k, i, n);
+      return angle ? std::remainder(e, 360.0) : e;
+    });
     if (exact && !d.first_beyond) {  // the same value in another pattern (-0 and +0) is a divergence too
       for (std::size_t k = 0; k < frames && !d.first_beyond; ++k)
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
@@ -107,7 +115,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
                    {"tolerance_lsb", tol_lsb},
-                   {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(declared->why)) : json(nullptr)},
+                   {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
                    {"pass", pass},
                    {"exception", why ? json(std::string(why->why)) : json(nullptr)}});
   }
@@ -267,6 +275,8 @@ json trajectories(const RunResult& r) {
     for (const ConfigRun& c : r.configs) {
       json s = json::array();
       for (std::size_t k = 0; k < c.frames; ++k) s.push_back(c.trajectory[k * n + v]);
+      // A flight that stopped earlier (at its touchdown cut-off, a frame before another form's) has gaps.
+      for (std::size_t k = c.frames; k < frames; ++k) s.push_back(nullptr);
       series[c.name] = s;
     }
     variables.push_back({{"name", kTrajectory[v].name}, {"unit", kTrajectory[v].unit}, {"series", series}});

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -21,7 +22,7 @@ using env::ErrorSpec;
 using aircraft::kRadPerDeg;
 
 constexpr double kNoFloor = -std::numeric_limits<double>::infinity();
-constexpr std::array<std::string_view, 3> kNavaids{"mls", "tacan", "sensors"};
+constexpr std::array<std::string_view, 4> kNavaids{"mls", "tacan", "vor", "sensors"};
 
 // A channel whose errors are an ErrorSpec, in the file's unit.
 struct SpecChannel {
@@ -89,7 +90,7 @@ struct PlainTerm {
     PATH, "", 0, true, false, [](const EnvironmentConfig& c) { return c.FIELD ? 1.0 : 0.0; },              \
         [](EnvironmentConfig& c, double v) { c.FIELD = v != 0; }                                           \
   }
-const std::array<PlainTerm, 14> kPlainTerms{{
+const std::array<PlainTerm, 24> kPlainTerms{{
     SHARP_SWITCH("mls.nois1", mls.nois1),
     SHARP_SWITCH("mls.nois2", mls.nois2),
     SHARP_SWITCH("mls.nois3", mls.nois3),
@@ -104,6 +105,17 @@ const std::array<PlainTerm, 14> kPlainTerms{{
     SHARP_TERM("tacan.dt12_s", "s", 0, false, tacan.dt12_s),
     SHARP_SWITCH("tacan.inois4", tacan.inois4),
     SHARP_SWITCH("tacan.inois5", tacan.inois5),
+    // vor: the VOR/DME station's, in the TACAN's terms (the radial for the bearing, the DME for the range)
+    SHARP_TERM("vor.gbias_deg", "deg", kNoFloor, true, vor.gbias_deg),
+    SHARP_TERM("vor.vakgrd_deg", "deg", 0, false, vor.vakgrd_deg),
+    SHARP_TERM("vor.sigc_deg", "deg", 0, false, vor.sigc_deg),
+    SHARP_TERM("vor.omegal_rps", "rad/s", 0, false, vor.omegal_rps),
+    SHARP_TERM("vor.dmbias_ft", "ft", kNoFloor, true, vor.dmbias_ft),
+    SHARP_TERM("vor.dmeb_ft", "ft", 0, false, vor.dmeb_ft),
+    SHARP_TERM("vor.omegas_rps", "rad/s", 0, false, vor.omegas_rps),
+    SHARP_TERM("vor.dt12_s", "s", 0, false, vor.dt12_s),
+    SHARP_SWITCH("vor.inois4", vor.inois4),
+    SHARP_SWITCH("vor.inois5", vor.inois5),
 }};
 #undef SHARP_TERM
 #undef SHARP_SWITCH
@@ -149,11 +161,15 @@ const Term* find_term(std::string_view path) {
 
 void apply_presets(const NavaidErrors& e, EnvironmentConfig& c) {
   c.mls = e.mls == ErrorPreset::none ? env::MlsErrors{} : env::MlsErrors::reconstructed();
+  // The bandwidths and the update interval stay without errors: no error is left to shape.
+  const auto without_errors = [](env::TacanErrors& s) {
+    s.gbias_deg = s.vakgrd_deg = s.sigc_deg = 0;
+    s.dmbias_ft = s.dmeb_ft = 0;
+  };
   c.tacan = env::TacanErrors{};
-  if (e.tacan == ErrorPreset::none) {  // the bandwidths and the update interval stay: no error is left to shape
-    c.tacan.gbias_deg = c.tacan.vakgrd_deg = c.tacan.sigc_deg = 0;
-    c.tacan.dmbias_ft = c.tacan.dmeb_ft = 0;
-  }
+  if (e.tacan == ErrorPreset::none) without_errors(c.tacan);
+  c.vor = env::vor_dme_errors();  // vor
+  if (e.vor == ErrorPreset::none) without_errors(c.vor);
   c.ils = env::IlsErrors::of_category(e.ils, c.airfield.ils);  // nav-ils
 }
 
@@ -222,6 +238,12 @@ void scale_noise(NavaidErrors& e, std::string_view channel, double factor) {
 void apply_errors(const NavaidErrors& e, EnvironmentConfig& c) {
   apply_presets(e, c);
   for (const auto& [path, value] : e.terms) find_term(path)->set(c, value);
+  for (const auto& [navaid, w] : e.outages) {  // vor
+    const env::NavaidOutage outage{w[0], w[1]};
+    if (navaid == "mls") c.outages.mls = outage;
+    else if (navaid == "tacan") c.outages.tacan = outage;
+    else c.outages.vor = outage;
+  }
 }
 
 std::string write_errors(const NavaidErrors& e) {
@@ -229,6 +251,9 @@ std::string write_errors(const NavaidErrors& e) {
   if (e.mls != ErrorPreset::reconstructed) tables["environment.mls"].push_back(fmt::format("errors = \"{}\"", preset_name(e.mls)));
   if (e.tacan != ErrorPreset::reconstructed)
     tables["environment.tacan"].push_back(fmt::format("errors = \"{}\"", preset_name(e.tacan)));
+  if (e.vor != ErrorPreset::reconstructed) tables["environment.vor"].push_back(fmt::format("errors = \"{}\"", preset_name(e.vor)));
+  for (const auto& [navaid, w] : e.outages)  // vor
+    tables["environment." + navaid].push_back(fmt::format("outage_s = [{}, {}]", number_text(w[0]), number_text(w[1])));
   if (e.ils != env::IlsCategory::one)  // nav-ils
     tables["environment.ils"].push_back(fmt::format("category = \"{}\"", env::to_string(e.ils)));
   for (const auto& [path, value] : e.terms) {
@@ -283,7 +308,23 @@ ErrorPreset read_preset(const toml::node& value, std::string_view navaid) {
   const auto s = value.value<std::string_view>();
   if (s == "none") return ErrorPreset::none;
   if (s == "reconstructed") return ErrorPreset::reconstructed;
-  fail(value.source(), fmt::format("{} errors are \"none\" or \"reconstructed\"", navaid == "mls" ? "MLS" : "TACAN"));
+  fail(value.source(), fmt::format("{} errors are \"none\" or \"reconstructed\"",
+                                   navaid == "mls" ? "MLS" : (navaid == "vor" ? "VOR/DME" : "TACAN")));
+}
+
+ErrorPreset& preset_of(NavaidErrors& e, std::string_view navaid) {
+  return navaid == "mls" ? e.mls : (navaid == "vor" ? e.vor : e.tacan);
+}
+
+// outage_s = [start, end] (vor): seconds of operate, 0 <= start < end.
+std::array<double, 2> read_outage(const toml::node& value) {
+  const toml::array* a = value.as_array();
+  const auto number = [](const toml::node* n) { return n ? n->value<double>() : std::nullopt; };
+  const auto start = a && a->size() == 2 ? number(a->get(0)) : std::nullopt;
+  const auto end = a && a->size() == 2 ? number(a->get(1)) : std::nullopt;
+  if (!start || !end || !std::isfinite(*start) || !std::isfinite(*end) || *start < 0 || *end <= *start)
+    fail(value.source(), "outage_s is [start, end], seconds of operate with 0 <= start < end");
+  return {*start, *end};
 }
 
 void read_table(const toml::table& t, const std::string& path, NavaidErrors& e) {
@@ -291,15 +332,18 @@ void read_table(const toml::table& t, const std::string& path, NavaidErrors& e) 
     const std::string sub = path + "." + std::string(key.str());
     const bool navaid = path.find('.') == std::string::npos;
     if (navaid && key.str() == "errors" && path != "sensors") {
-      (path == "mls" ? e.mls : e.tacan) = read_preset(value, path);
+      preset_of(e, path) = read_preset(value, path);
+    } else if (navaid && key.str() == "outage_s" && path != "sensors") {
+      e.outages[path] = read_outage(value);
     } else if (const Term* term = find_term(sub)) {
       read_term(value, *term, e);
     } else if (navaid && !known_keys(sub).empty()) {  // a channel
       if (!value.is_table()) fail(value.source(), fmt::format("'{}' is a table of {}'s error terms", key.str(), sub));
       read_table(*value.as_table(), sub, e);
     } else {
-      fail(key.source(), fmt::format("unknown key '{}' in [environment.{}] (known: {}{})", key.str(), path,
-                                     navaid && path != "sensors" ? "errors, " : "", known_keys(path)));
+      const bool station = navaid && path != "sensors";
+      fail(key.source(), fmt::format("unknown key '{}' in [environment.{}] (known: {}{}{})", key.str(), path,
+                                     station ? "errors, " : "", known_keys(path), station ? ", outage_s" : ""));
     }
   }
 }
@@ -334,6 +378,7 @@ void read_errors(const toml::table& environment, NavaidErrors& e) {
     try {
       if (navaid == "mls") c.mls.validate();
       else if (navaid == "tacan") c.tacan.validate();
+      else if (navaid == "vor") c.vor.validate("VOR/DME");
       else c.sensors.validate();
     } catch (const SourceError&) {
       throw;

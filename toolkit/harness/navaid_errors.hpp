@@ -4,6 +4,7 @@
 // and the error model's vocabulary (aircraft/environment/error_model.hpp). The terms are kept as the
 // file gives them, so that write_scenario gives back the same numbers, and turned into the
 // environment's own units only when a run builds its environment.
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -23,11 +24,15 @@ enum class ErrorPreset : std::uint8_t { none, reconstructed };
 struct NavaidErrors {
   ErrorPreset mls = ErrorPreset::reconstructed;
   ErrorPreset tacan = ErrorPreset::reconstructed;
+  ErrorPreset vor = ErrorPreset::reconstructed;  // vor: the VOR/DME station (vor_dme_errors())
   // [environment.ils] category = "I" | "II" | "III" (nav-ils): the ILS's ICAO error level (ils.hpp).
   aircraft::environment::IlsCategory ils = aircraft::environment::IlsCategory::one;
   // "mls.azimuth.bias_deg" -> 0.1, "mls.nois1" -> 0 (a switch is 0 or 1), "tacan.sigc_deg",
   // "sensors.accel_x.bias_fps2": the term's path below [environment] and its value in the file's unit.
   std::map<std::string, double, std::less<>> terms;
+  // vor: [environment.NAVAID] outage_s = [start, end], per navaid ("mls", "tacan", "vor"): that
+  // navaid's stations off the air over [start, end) seconds of operate.
+  std::map<std::string, std::array<double, 2>, std::less<>> outages;
 };
 
 std::string_view preset_name(ErrorPreset p);

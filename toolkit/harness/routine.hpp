@@ -78,6 +78,10 @@ struct Tolerance {
   std::string_view cell;
   double lsb = 0;
   std::string_view why;
+  // In the closed loop (sharp compare) a recursive filter also carries the differences of its inputs,
+  // which the two forms compute each in their own way: its bound there, when it is larger than `lsb`.
+  double loop_lsb = 0;
+  std::string_view loop_why = {};
 };
 
 struct RoutineSpec {

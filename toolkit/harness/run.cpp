@@ -112,6 +112,7 @@ class Flight {
     signals.ils = inputs.ils;  // nav-ils
     signals.mls = inputs.mls;      // nav-filter
     signals.tacan = inputs.tacan;  // nav-filter
+    signals.vor = inputs.vor;      // vor
     signals.operate = operate;
     for (Station& s : stations_) {
       s.util2.send(signals, *s.run->avionics);

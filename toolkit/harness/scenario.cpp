@@ -5,6 +5,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <numbers>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -12,6 +14,7 @@
 #include <toml++/toml.h>
 
 #include "harness/navaid_errors_toml.hpp"
+#include "harness/waypoints.hpp"
 #include "support/error.hpp"
 
 namespace sharp::harness {
@@ -136,7 +139,7 @@ std::array<double, 2> read_window(const Reader& r, const toml::node& n, std::str
 
 void read_environment(const Reader& r, const toml::table& t, EnvironmentChoice& e) {
   using aircraft::environment::TurbulenceSeverity;
-  r.keys(t, {"turbulence", "wind_kt", "wind_from_deg", "navaid_outage_s", "mls", "tacan", "sensors", "ils"},
+  r.keys(t, {"turbulence", "wind_kt", "wind_from_deg", "navaid_outage_s", "mls", "tacan", "vor", "sensors", "ils"},
          "[environment]");
   if (const auto s = r.string(t, "turbulence")) {
     if (*s == "none") e.turbulence.reset();
@@ -307,11 +310,122 @@ std::vector<Print> read_prints(const Reader& r, const toml::node& node) {
   return prints;
 }
 
+// [[waypoint]]: the reference trajectory's list (docs/guidance.md), checked with the geometry WPINTZ
+// computes (harness/waypoints.hpp) and set as INWP and the B-3 arrays IWPXI(i) ...
+constexpr double kMaxWaypointCoordinateFt = 65000;  // a leg's difference within IWPXI's word
+constexpr double kMaxLegFt = 46340;                 // SQRT's domain, 2**31 squared counts
+constexpr double kMaxPathFt = 131071;               // IWPLI's word at 1 per ft
+constexpr double kMaxScheduleS = 13107;             // IWPTI's word at 10 per s
+constexpr double kBankLimitDeg = 30;                // gnc-notes C6: R >= V**2 / (g tan phi_max)
+
+std::string_view fault_text(WaypointFault f) {
+  switch (f) {
+    case WaypointFault::none: return "";
+    case WaypointFault::same_place: return "it is where the waypoint before it is";
+    case WaypointFault::reversal: return "the turn at it exceeds 170 deg (a reversal: no tangent points)";
+    case WaypointFault::legs_too_short:
+      return "the leg arriving at it is shorter than the tangent distances of its two turns (reduce a radius or "
+             "move a waypoint)";
+    case WaypointFault::too_steep: return "the segment arriving at it is steeper than 45 deg";
+    case WaypointFault::no_speed: return "no speed to schedule the segment arriving at it";
+  }
+  return "";
+}
+
+Waypoint read_waypoint(const Reader& r, const toml::node& item, const toml::table& t, bool first, bool last,
+                       std::optional<double>& start_s) {
+  r.keys(t, {"x_ft", "y_ft", "h_ft", "radius_ft", "speed_kt", "vmin_kt", "vmax_kt", "time_s"}, "[[waypoint]]");
+  Waypoint w;
+  for (std::string_view key : {"x_ft", "y_ft", "h_ft", "speed_kt"})
+    if (!t.get(key)) r.fail(item, fmt::format("a waypoint needs {} (x_ft, y_ft, h_ft, speed_kt; radius_ft at a turn)", key));
+  r.number(t, "x_ft", w.x_ft);
+  r.number(t, "y_ft", w.y_ft);
+  r.number(t, "h_ft", w.h_ft);
+  r.number(t, "speed_kt", w.speed_kt);
+  r.number(t, "radius_ft", w.radius_ft);
+  r.number(t, "vmin_kt", w.vmin_kt);
+  r.number(t, "vmax_kt", w.vmax_kt);
+  for (std::string_view key : {"x_ft", "y_ft"})
+    if (std::abs(*t.get(key)->value<double>()) > kMaxWaypointCoordinateFt)
+      r.fail(*t.get(key), fmt::format("{} is within +-{} ft of the runway origin", key, kMaxWaypointCoordinateFt));
+  if (w.h_ft < 0 || w.h_ft > 30000) r.fail(*t.get("h_ft"), "h_ft is 0..30000 ft above the runway");
+  if (w.speed_kt <= 0 || w.speed_kt > 300) r.fail(*t.get("speed_kt"), "speed_kt is above 0 and at most 300 kt");
+  if (w.vmin_kt < 0) r.fail(*t.get("vmin_kt"), "vmin_kt is 0 or more");
+  if (w.speed_kt < w.vmin_kt) r.fail(*t.get("speed_kt"), fmt::format("speed_kt is below vmin_kt ({} kt)", w.vmin_kt));
+  if (const toml::node* vmax = t.get("vmax_kt"); vmax && w.speed_kt > w.vmax_kt)
+    r.fail(*vmax, fmt::format("vmax_kt is below speed_kt ({} kt)", w.speed_kt));
+  if (const toml::node* time = t.get("time_s")) {
+    if (!first)
+      r.fail(*time, "time_s belongs to the first waypoint (the start); the others are scheduled from the speed profile");
+    start_s = r.number(*time, "time_s");
+    if (*start_s < 0) r.fail(*time, "time_s is 0 or more");
+  }
+  const toml::node* radius = t.get("radius_ft");
+  if (first || last) {
+    if (radius) r.fail(*radius, "radius_ft belongs to a waypoint with a turn: not the first or the last");
+    return w;
+  }
+  if (!radius) r.fail(item, "a waypoint between the first and the last needs radius_ft (its turn)");
+  const double v = w.speed_kt * aircraft::kFpsPerKt;
+  const double minimum = v * v / (aircraft::kGravityFps2 * std::tan(kBankLimitDeg * std::numbers::pi / 180));
+  if (w.radius_ft < minimum)
+    r.fail(*radius, fmt::format("radius_ft {} is too small for {} kt: a turn at {} deg of bank needs {:.0f} ft",
+                                w.radius_ft, w.speed_kt, kBankLimitDeg, std::ceil(minimum)));
+  return w;
+}
+
+void read_waypoints(const Reader& r, const toml::node& node, std::vector<CellValue>& cells) {
+  const toml::array* list = node.as_array();
+  if (!list) r.fail(node, "'waypoint' is an array of tables: [[waypoint]]");
+  if (list->size() < 2) r.fail(node, "a reference trajectory has at least 2 waypoints");
+  if (list->size() > static_cast<std::size_t>(kMaxWaypoints))
+    r.fail(*list->get(static_cast<std::size_t>(kMaxWaypoints)),
+           fmt::format("at most {} waypoints (Appendix B-3's IWPXI({}))", kMaxWaypoints, kMaxWaypoints));
+  std::vector<Waypoint> waypoints;
+  std::vector<const toml::node*> at;
+  std::optional<double> start_s;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const toml::node& item = *list->get(i);
+    const toml::table* t = item.as_table();
+    if (!t) r.fail(item, "each [[waypoint]] is a table");
+    waypoints.push_back(read_waypoint(r, item, *t, i == 0, i + 1 == list->size(), start_s));
+    at.push_back(&item);
+  }
+  for (std::size_t i = 1; i < waypoints.size(); ++i)
+    if (std::hypot(waypoints[i].x_ft - waypoints[i - 1].x_ft, waypoints[i].y_ft - waypoints[i - 1].y_ft) > kMaxLegFt)
+      r.fail(*at[i], fmt::format("the leg arriving at this waypoint is longer than {} ft (WPINTZ's SQRT); add a waypoint", kMaxLegFt));
+  const Trajectory t = trajectory(waypoints, start_s.value_or(0));
+  if (t.fault != WaypointFault::none)
+    r.fail(*at[static_cast<std::size_t>(t.fault_waypoint - 1)],
+           fmt::format("waypoint {}: {}", t.fault_waypoint, fault_text(t.fault)));
+  if (t.points.back().along_ft > kMaxPathFt)
+    r.fail(node, fmt::format("the path is {:.0f} ft long, beyond IWPLI's {} ft", t.points.back().along_ft, kMaxPathFt));
+  if (t.points.back().time_s > kMaxScheduleS)
+    r.fail(node, fmt::format("the schedule ends at {:.0f} s, beyond IWPTI's {} s", t.points.back().time_s, kMaxScheduleS));
+  const SourcePos list_pos = r.pos(node);
+  cells.push_back({"INWP", static_cast<double>(waypoints.size()), list_pos});
+  if (start_s) cells.push_back({"IWPTI(1)", *start_s, r.pos(*at[0])});
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const Waypoint& w = waypoints[i];
+    const SourcePos pos = r.pos(*at[i]);
+    const auto set = [&](std::string_view array, double value) {
+      cells.push_back({fmt::format("{}({})", array, i + 1), value, pos});
+    };
+    set("IWPXI", w.x_ft);
+    set("IWPYI", w.y_ft);
+    set("IWPZI", w.h_ft);
+    set("IWPRI", w.radius_ft);
+    set("IWPVI", w.speed_kt);
+    set("IWPVMN", w.vmin_kt);
+    set("IWPVMX", w.vmax_kt);
+  }
+}
+
 Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::path& file) {
   r.keys(doc,
          {"name", "description", "duration_s", "ic_frames", "seed", "mode", "flying", "tracing", "trim",
-          "environment", "interface", "stl", "event", "configs", "tolerance", "compare", "output", "print",
-          "montecarlo"},  // [montecarlo]: read by toolkit/montecarlo from the same file (docs/montecarlo.md)
+          "environment", "interface", "stl", "waypoint", "event", "configs", "tolerance", "compare", "output",
+          "print", "montecarlo"},  // [montecarlo]: read by toolkit/montecarlo from the same file (docs/montecarlo.md)
          "the scenario");
   Scenario s;
   s.file = file;
@@ -343,6 +457,7 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   if (const toml::table* e = r.table(doc, "environment")) read_environment(r, *e, s.environment);
   if (const toml::table* i = r.table(doc, "interface")) read_interface(r, *i, s.interface);
   if (const toml::table* c = r.table(doc, "stl")) s.cells = r.cells(*c);
+  if (const toml::node* w = doc.get("waypoint")) read_waypoints(r, *w, s.cells);
   if (const toml::node* e = doc.get("event")) s.events = read_events(r, *e);
   if (const toml::table* c = r.table(doc, "configs")) s.configs = read_configs(r, *c);
   if (s.configs.empty())

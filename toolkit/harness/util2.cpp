@@ -44,7 +44,7 @@ struct ChannelSpec {
 };
 
 // Appendix B-1, "Parameters Transferred from A/C Model (8400) to 1819A", in this order.
-constexpr std::array<ChannelSpec, 41> kInputs{{
+constexpr std::array<ChannelSpec, 45> kInputs{{
     {"IACCXB", "ft/s^2"}, {"IACCYB", "ft/s^2"}, {"IACCZB", "ft/s^2"}, {"ITHETA", "deg"},
     {"IPSI", "deg"},      {"IPHI", "deg"},      {"IDLFLP", "deg"},    {"ITHRTE", "deg/s"},
     {"ITHDOT", "rad/s"},  {"IPHDOT", "rad/s"},  {"IPSDOT", "rad/s"},  {"IPSIA", "deg"},
@@ -61,6 +61,8 @@ constexpr std::array<ChannelSpec, 41> kInputs{{
     {"IAZMLS", "rad"},    {"IELMLS", "rad"},    {"IDMMLS", "ft"},     {"IAZVAL", "discrete"},
     {"IELVAL", "discrete"}, {"IDMVAL", "discrete"}, {"ITCBRG", "rad"}, {"ITCRNG", "ft"},
     {"IDS12", "discrete"}, {"IDS13", "discrete"}, {"IRDALT", "ft"},   {"IRDVAL", "discrete"},
+    // The VOR/DME receivers (vor; docs/navigation.md, "VOR/DME"): IDS02 VOR valid, IDS01 DME valid (B-3).
+    {"IVRBRG", "rad"},    {"IVDRNG", "ft"},     {"IDS02", "discrete"}, {"IDS01", "discrete"},
 }};
 
 // "Parameters Transferred from 1819A to A/C Model (8400)", and the flap command.
@@ -154,6 +156,10 @@ void Util2::send(const InterfaceSignals& s, Avionics& avionics) {
       discrete(!s.tacan.range_valid),
       sensed.radar_altitude_ft,
       discrete(sensed.radar_altitude_valid),
+      s.vor.bearing_rad,
+      s.vor.range_ft,
+      discrete(s.vor.bearing_valid),
+      discrete(s.vor.range_valid),
   };
   std::array<double, kInputs.size()> scaled;
   for (std::size_t i = 0; i < raw.size(); ++i) scaled[i] = raw[i] * inputs_[i].factor;

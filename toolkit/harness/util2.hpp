@@ -32,6 +32,7 @@ struct InterfaceSignals {
   aircraft::environment::IlsSignals ils;  // nav-ils: the ILS receivers (ILOCDM, IGSDM, ILOCVL, IGSVL)
   aircraft::environment::MlsSignals mls;      // nav-filter: IAZMLS IELMLS IDMMLS and their flags
   aircraft::environment::TacanSignals tacan;  // nav-filter: ITCBRG ITCRNG, IDS12 IDS13
+  aircraft::environment::TacanSignals vor;    // vor: IVRBRG IVDRNG, IDS02 IDS01
   bool operate = false;  // IMODE: IC (< 0) or operate (> 0)
 };
 

@@ -1,0 +1,388 @@
+3*****
+3
+3 PAMLS AND FLARE: THE GLIDE SLOPE (PMODE 14) AND THE EXPONENTIAL FLARE (PMODE
+3 17), AVIONICS-FIXED/APPROACH.HPP, DOCS/APPROACH.MD; AND APREV, APEXEC'S MODE
+3 REVERSIONS. IN BANK 5 FROM 04000 (BANK 1 IS FULL): THE STL CELLS AND D1000 IN
+3 BANK 1 THROUGH SR (SRBANK'1, ENTSR'011), SR OFF FOR THE CONSTANTS, THE WORK
+3 WORDS, THE CALLS AND THE RETURNS. STLEXC AND APEXEC CALL THEM WITH IRJP
+3 THROUGH ADDRESS WORDS; LIMIT (BANK 1) IS CALLED THROUGH AQLIMP.
+3 ONE H-DOT LAW FOR BOTH: THCOM = LIMIT(KAH1 (CMD - HDTCM)/1000 + REF + INT,
+3 THCML), INT = LIMIT(INT + RND(KGSI (CMD - HDTCM)), THCML); NOT ENGAGED,
+3 REF = VPCMD - KAH1 (CMD - HDTCM)/1000 AND INT = 0.
+3
+         BANK'5
+         ORG'04000
+         ROUTINE
+PAMLS    0'0                GLIDE SLOPE ARM, CAPTURE AND TRACK
+         SRBANK'1
+         ENTSR'011
+         ENTAL'ELMLS        BETAGS = ELMLS - GSREF
+         SUBAL'GSREF
+         STRAL'BETAGS
+         SRBANK'P
+         ENTSR'0
+         ENTAU'AQ1080       LIMITED TO 3 DEG IN THE PRODUCT
+         IRJP'AQLIMP
+         STRAL'AQT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'XMEL         THE RANGE TO EL2, AT LEAST GSRMN
+         SUBAL'XNAV
+         CMAL'GSRMN
+         JPALP'AQRNG
+         ENTAL'GSRMN
+         SRBANK'P
+AQRNG    ENTSR'0
+         MULAL'AQT          GSDEV = RANGE X BETAGS X 16/20626, 100 FT AT MOST
+         DIVAL'AQ1289
+         ENTAU'AQ400
+         IRJP'AQLIMP
+         SRBANK'1
+         ENTSR'011
+         STRAL'GSDEV
+         ENTAL'APEN
+         JPALZ'AQNOT        NOT ENGAGED
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'AQ14
+         JPALZ'AQENG
+         SRBANK'1
+AQNOT    ENTSR'011          NOT ENGAGED: NOTHING ARMED, THE COMMAND IS H-DOT
+         STRZ'GSARM
+         STRZ'GSCPD
+         STRZ'GSOFF
+         STRZ'EXFLR
+         ENTAL'HDTCM
+         STRAL'HDGS
+         SRBANK'P
+         ENTSR'0
+         RJP'AQSYN
+         SRBANK'1
+         ENTSR'011
+         STRAL'GSTHR
+         STRZ'GSITT
+         SRBANK'P
+         ENTSR'0
+         IJP'PAMLS
+         SRBANK'1
+AQENG    ENTSR'011
+         ENTAL'GSARM
+         JPALNZ'AQARMD
+         ENTAL'GSCPD
+         JPALNZ'AQARMD
+         ENTAL'HCG          ARMING: THE BELOW-600-FT CHECK (SECTION 4.3 (9))
+         CMAL'GSMNH
+         JPALP'AQSETA
+         ENTALK'-1          BELOW GSMNH: THE GLIDE SLOPE MODE IS TURNED OFF
+         STRAL'GSOFF
+         SRBANK'P
+         ENTSR'0
+         IJP'PAMLS
+         SRBANK'1
+AQSETA   ENTSR'011
+         ENTALK'-1
+         STRAL'GSARM
+AQARMD   ENTAL'GSCPD
+         JPALNZ'AQCAPT
+         ENTAL'DS14         ARMED: CAPTURE WITHIN GSCBD OF A VALID ELEVATION
+         JPALZ'AQLAW
+         ENTAL'BETAGS
+         JPALP'AQAB
+         CPAL
+         SRBANK'P
+AQAB     ENTSR'0
+         STRAL'AQT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'GSCBD
+         SRBANK'P
+         ENTSR'0
+         CMAL'AQT
+         JPALNG'AQLAW       OUTSIDE THE BAND: THE H-DOT OF ARMING HELD
+         SRBANK'1
+         ENTSR'011
+         ENTALK'-1          CAPTURED
+         STRAL'GSCPD
+         STRZ'GSARM
+AQCAPT   ENTAL'DS14         TRACK ABOVE THE BEAM CUT-OFF, ELSE HOLD HDGS
+         JPALZ'AQFLR
+         ENTAL'GSCUT
+         CMAL'HCG
+         JPALP'AQFLR
+         ENTAL'VGND         HDGS = -VGND GSREF/20626 - KGSC2 GSDEV/1000
+         MULAL'GSREF
+         SRBANK'P
+         ENTSR'0
+         DIVAL'AQ20626
+         CPAL
+         STRAL'AQT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'GSDEV
+         MULAL'KGSC2
+         DIVAL'D1000
+         SRBANK'P
+         ENTSR'0
+         STRAL'AQT2
+         ENTAL'AQT
+         SUBAL'AQT2
+         SRBANK'1
+         ENTSR'011
+         STRAL'HDGS
+AQFLR    ENTAL'HCG          THE FLARE HEIGHT: HCG + Z AT OR BELOW HFLAR
+         ADDAL'Z
+         SRBANK'P
+         ENTSR'0
+         STRAL'AQT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HFLAR
+         SRBANK'P
+         ENTSR'0
+         CMAL'AQT
+         JPALNG'AQLAW
+         SRBANK'1
+         ENTSR'011
+         ENTALK'-1
+         STRAL'EXFLR
+         SRBANK'1
+AQLAW    ENTSR'011          THE H-DOT LAW ON HDGS, GSTHR, GSITT
+         ENTAL'GSTHR
+         SRBANK'P
+         ENTSR'0
+         STRAL'AQREF
+         SRBANK'1
+         ENTSR'011
+         ENTAL'GSITT
+         SRBANK'P
+         ENTSR'0
+         STRAL'AQINT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HDGS
+         SRBANK'P
+         ENTSR'0
+         RJP'AQHDL
+         ENTAL'AQINT
+         SRBANK'1
+         ENTSR'011
+         STRAL'GSITT
+         SRBANK'P
+         ENTSR'0
+         IJP'PAMLS
+3*****
+3
+3 FLARE: FLRCM = -KFLAR LIMIT(HCG + Z - HFLOF, 250 FT)/1000 EVERY FRAME; THE
+3 H-DOT LAW ON IT WHEN ENGAGED (PMODE 17).
+3
+         ROUTINE
+FLARE    0'0                EXPONENTIAL FLARE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HCG
+         ADDAL'Z
+         SUBAL'HFLOF
+         ENTAU'D1000        250 FT
+         SRBANK'P
+         ENTSR'0
+         IRJP'AQLIMP
+         SRBANK'1
+         ENTSR'011
+         MULAL'KFLAR
+         DIVAL'D1000
+         CPAL
+         STRAL'FLRCM
+         ENTAL'APEN
+         JPALZ'AQFNOT       NOT ENGAGED
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'AQ17
+         JPALZ'AQFENG
+         SRBANK'1
+AQFNOT   ENTSR'011          NOT ENGAGED: SYNCHRONISED ON FLRCM
+         ENTAL'FLRCM
+         SRBANK'P
+         ENTSR'0
+         RJP'AQSYN
+         SRBANK'1
+         ENTSR'011
+         STRAL'FLTHR
+         STRZ'FLINT
+         SRBANK'P
+         ENTSR'0
+         IJP'FLARE
+         SRBANK'1
+AQFENG   ENTSR'011
+         ENTAL'FLTHR
+         SRBANK'P
+         ENTSR'0
+         STRAL'AQREF
+         SRBANK'1
+         ENTSR'011
+         ENTAL'FLINT
+         SRBANK'P
+         ENTSR'0
+         STRAL'AQINT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'FLRCM
+         SRBANK'P
+         ENTSR'0
+         RJP'AQHDL
+         ENTAL'AQINT
+         SRBANK'1
+         ENTSR'011
+         STRAL'FLINT
+         SRBANK'P
+         ENTSR'0
+         IJP'FLARE
+3
+3 AQHDT: AL = CMD IN, OUT AL = KAH1 (CMD - HDTCM)/1000, THE LAW'S P.
+3
+AQHDT    0'0
+         SRBANK'1
+         ENTSR'011
+         SUBAL'HDTCM
+         MULAL'KAH1
+         DIVAL'D1000
+         SRBANK'P
+         ENTSR'0
+         IJP'AQHDT
+3
+3 AQSYN: AL = CMD IN, OUT AL = VPCMD - P, THE REFERENCE THAT CONTINUES THE
+3 PRESENT COMMAND.
+3
+AQSYN    0'0
+         RJP'AQHDT
+         STRAL'AQT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'VPCMD
+         SRBANK'P
+         ENTSR'0
+         SUBAL'AQT
+         IJP'AQSYN
+3
+3 AQHDL: AL = CMD, AQREF, AQINT IN; AQINT = LIMIT(RND(KGSI (CMD - HDTCM)) +
+3 AQINT, THCML), THCOM = LIMIT(P + AQREF + AQINT, THCML).
+3
+AQHDL    0'0
+         STRAL'AQCMD
+         SRBANK'1
+         ENTSR'011
+         SUBAL'HDTCM
+         MULAL'KGSI
+         RND
+         SRBANK'P
+         ENTSR'0
+         ADDAL'AQINT
+         SRBANK'1
+         ENTSR'011
+         ENTAU'THCML
+         SRBANK'P
+         ENTSR'0
+         IRJP'AQLIMP
+         STRAL'AQINT
+         ENTAL'AQCMD
+         RJP'AQHDT
+         ADDAL'AQREF
+         ADDAL'AQINT
+         SRBANK'1
+         ENTSR'011
+         ENTAU'THCML
+         SRBANK'P
+         ENTSR'0
+         IRJP'AQLIMP
+         SRBANK'1
+         ENTSR'011
+         STRAL'THCOM
+         SRBANK'P
+         ENTSR'0
+         IJP'AQHDL
+3*****
+3
+3 APREV: APEXEC'S REVERSIONS (DOCS/AUTOPILOT-MODES.MD, DOCS/APPROACH.MD).
+3 ALTITUDE SELECT CAPTURED (ALCAP) IS ALTITUDE HOLD; THE GLIDE SLOPE (14) IS
+3 THE FLARE (17) AT THE FLARE HEIGHT (EXFLR), AND OFF (0) WHEN PAMLS TURNED
+3 IT OFF BELOW 600 FT (GSOFF).
+3
+         ROUTINE
+APREV    0'0                MODE REVERSIONS
+         SRBANK'1
+         ENTSR'011
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'AQ7
+         JPALZ'AQALT
+         CMAL'AQ14
+         JPALNZ'AQOUT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'EXFLR        THE FLARE HEIGHT REACHED
+         JPALZ'AQGOFF
+         ENTALK'17
+         STRAL'PMODE
+         JP'AQOUTS
+AQGOFF   ENTAL'GSOFF        TURNED OFF BELOW 600 FT
+         JPALZ'AQOUTS
+         STRZ'PMODE
+         JP'AQOUTS
+         SRBANK'1
+AQALT    ENTSR'011
+         ENTAL'ALCAP        ALTITUDE SELECT CAPTURED
+         JPALZ'AQOUTS
+         ENTALK'6
+         STRAL'PMODE
+         SRBANK'P
+AQOUTS   ENTSR'0
+AQOUT    IJP'APREV
+3*****
+3
+3 APATG: APEXEC'S AUTOTHROTTLE IN THE GO-AROUND (ATENG 16) AND THE FLARE (ATENG
+3 0, THE THROTTLE HELD). OUT: AL NOT 0 WHEN IT SET ATENG, 0 OTHERWISE.
+3
+         ROUTINE
+APATG    0'0                GO-AROUND POWER, THE FLARE'S THROTTLE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'PMODE
+         CMAL'D16
+         JPALNZ'AQATF
+         ENTALK'16          GO-AROUND POWER
+         STRAL'ATENG
+         SRBANK'P
+         ENTSR'0
+         IJP'APATG
+         SRBANK'1
+AQATF    ENTSR'011
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'AQ17
+         JPALNZ'AQATN
+         SRBANK'1
+         ENTSR'011
+         STRZ'ATENG         THE FLARE: THE THROTTLE HELD
+         ENTALK'-1
+         SRBANK'P
+         ENTSR'0
+         IJP'APATG
+AQATN    ENTALK'0
+         IJP'APATG
+AQLIMP   CON'LIMIT          LIMIT, IN BANK 1
+AQ7      CON'7              ALTITUDE SELECT
+AQ14     CON'14             THE GLIDE SLOPE
+AQ17     CON'17             THE FLARE
+AQ400    CON'400            100 FT AT 4 PER FT
+AQ1080   CON'1080           3 DEG AT 360 PER DEG
+AQ1289   CON'1289           20626/16
+AQ20626  CON'20626          360 PER DEG X 57.2958 DEG PER RAD
+AQT      RES'1
+AQT2     RES'1
+AQCMD    RES'1
+AQREF    RES'1
+AQINT    RES'1
+3*****

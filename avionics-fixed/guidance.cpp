@@ -1,0 +1,7 @@
+#include "avionics-fixed/guidance.hpp"
+
+namespace sharp::avionics_fixed {
+
+SHARP_NEWFI_INSTANTIATE(wpintz);
+
+}  // namespace sharp::avionics_fixed

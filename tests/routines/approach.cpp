@@ -1,0 +1,134 @@
+// The MLS approach in the closed loop (docs/approach.md): examples/guidance/glideslope-flare.toml, the
+// glide slope from 632 ft on -6 deg with the STOLAND wind to touchdown in all three forms, and
+// PAMLS's below-600-ft check with and without LIB.GLID's version.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include "avionics-fixed/modes.hpp"
+#include "avionics-fixed/program.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "harness/run.hpp"
+#include "harness/scenario.hpp"
+
+using namespace sharp;
+using namespace sharp::harness;
+namespace cell = sharp::stl;
+namespace mode = sharp::avionics_fixed::mode;
+
+namespace {
+
+// docs/approach.md, "Validation": the touchdown zone from the threshold (the EL2 antenna's x) to
+// 600 ft past it, the sink rate below the 5 ft/s, and the float form's declared tolerances
+// against the fixed one.
+constexpr double kZoneStartFt = 0, kZoneEndFt = 600, kSinkLimitFps = 5;
+constexpr double kFloatTouchdownXFt = 25, kFloatSinkFps = 0.5, kFloatTimeS = 0.2;
+
+std::size_t column(const RunResult& r, int cell_number) {
+  const auto it = std::find(r.cells.begin(), r.cells.end(), cell_number);
+  REQUIRE(it != r.cells.end());
+  return static_cast<std::size_t>(it - r.cells.begin());
+}
+
+Scenario glideslope_flare() {
+  return load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/glideslope-flare.toml");
+}
+
+const ConfigRun& config(const RunResult& r, const std::string& name) {
+  const auto it = std::find_if(r.configs.begin(), r.configs.end(), [&](const ConfigRun& c) { return c.name == name; });
+  REQUIRE(it != r.configs.end());
+  return *it;
+}
+
+// The frame the vertical mode word first holds `number`, or the frame count if it never does.
+std::size_t first_frame_in(const RunResult& r, const ConfigRun& c, double number) {
+  const std::size_t pmode = column(r, cell::IPMODE.number), n = r.cells.size();
+  for (std::size_t k = 0; k < c.frames; ++k)
+    if (c.at(k, pmode, n) == number) return k;
+  return c.frames;
+}
+
+}  // namespace
+
+TEST_CASE("glide slope and flare from 632 ft in the STOLAND wind land in the zone in every form",
+          "[approach]") {
+  const RunResult r = run(stoland::program(), glideslope_flare());
+  const std::size_t n = r.cells.size();
+  const std::size_t captured = column(r, cell::IGSCPD.number), pmode = column(r, cell::IPMODE.number);
+  for (const ConfigRun& c : r.configs) {
+    INFO(c.name);
+    // The MLS button in the tenth cycle engages the glide slope; PAMLS arms above 600 ft and captures.
+    const std::size_t glideslope = first_frame_in(r, c, mode::kGlideslope);
+    REQUIRE(glideslope < 20);
+    REQUIRE(glideslope + 1 < c.frames);
+    CHECK(c.at(glideslope + 1, captured, n) != 0);
+    // The flare follows the glide slope, and nothing else engages on the way down.
+    const std::size_t flare = first_frame_in(r, c, mode::kFlare);
+    REQUIRE(flare < c.frames);
+    for (std::size_t k = glideslope; k < c.frames; ++k) {
+      const double m = c.at(k, pmode, n);
+      CHECK((k < flare ? m == mode::kGlideslope : m == mode::kFlare));
+    }
+    // Touchdown: the run ends at INPUT's cut-off IZ, on the main wheels, in the zone, below 5 ft/s.
+    REQUIRE(c.touchdown.occurred);
+    CHECK(c.stop.find("stop height") != std::string::npos);
+    CHECK(c.touchdown.x_ft >= kZoneStartFt);
+    CHECK(c.touchdown.x_ft <= kZoneEndFt);
+    CHECK(c.touchdown.sink_rate_fps > 0);
+    CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);
+    CHECK(c.touchdown.time_s > static_cast<double>(flare) * r.frame_s);
+  }
+}
+
+TEST_CASE("the glide slope and flare: fixed and 1819A identical in every cell, float within its tolerances",
+          "[approach]") {
+  const RunResult r = run(stoland::program(), glideslope_flare());
+  const ConfigRun& fixed = config(r, "fixed");
+  const ConfigRun& emulated = config(r, "1819");
+  const ConfigRun& floating = config(r, "float");
+  REQUIRE(fixed.frames == emulated.frames);
+  CHECK(fixed.bits == emulated.bits);
+  CHECK(fixed.trajectory == emulated.trajectory);
+  CHECK(fixed.touchdown.x_ft == emulated.touchdown.x_ft);
+  CHECK(fixed.touchdown.sink_rate_fps == emulated.touchdown.sink_rate_fps);
+  CHECK(std::abs(floating.touchdown.x_ft - fixed.touchdown.x_ft) <= kFloatTouchdownXFt);
+  CHECK(std::abs(floating.touchdown.sink_rate_fps - fixed.touchdown.sink_rate_fps) <= kFloatSinkFps);
+  CHECK(std::abs(floating.touchdown.time_s - fixed.touchdown.time_s) <= kFloatTimeS);
+}
+
+TEST_CASE("PAMLS turns the glide slope off when armed below 600 ft, LIB.GLID's version does not",
+          "[approach]") {
+  // Section 4.3 (9): started on the path at 500 ft, the MLS button gives IPMODE 14 for a frame, then
+  // PAMLS's check turns it off (APEXEC: pitch attitude hold, 0). IGSMNH = 0 is the version of PAMLS
+  // without the check, and the glide slope is captured.
+  for (const double check_ft : {600.0, 0.0}) {
+    Scenario s = glideslope_flare();
+    s.trim.height_ft = 500;
+    s.trim.x_ft = -500 / std::tan(6 * 3.14159265358979 / 180);
+    s.duration_s = 3;
+    s.cells.push_back({"IGSMNH", check_ft, {}});
+    const RunResult r = run(stoland::program(), s);
+    const std::size_t n = r.cells.size();
+    const std::size_t pmode = column(r, cell::IPMODE.number), off = column(r, cell::IGSOFF.number);
+    const std::size_t captured = column(r, cell::IGSCPD.number);
+    for (const ConfigRun& c : r.configs) {
+      INFO(fmt::format("{}, IGSMNH {} ft", c.name, check_ft));
+      const std::size_t glideslope = first_frame_in(r, c, mode::kGlideslope);
+      REQUIRE(glideslope + 2 < c.frames);
+      const std::size_t last = c.frames - 1;
+      if (check_ft > 0) {
+        CHECK(c.at(glideslope, off, n) != 0);
+        CHECK(c.at(glideslope + 1, pmode, n) == 0);
+        CHECK(c.at(last, pmode, n) == 0);
+        CHECK(c.at(last, captured, n) == 0);
+      } else {
+        CHECK(c.at(glideslope, off, n) == 0);
+        CHECK(c.at(last, pmode, n) == mode::kGlideslope);
+        CHECK(c.at(last, captured, n) != 0);
+      }
+    }
+  }
+}

@@ -1,0 +1,143 @@
+// Issue 7's navigation scenarios in all three forms (docs/navigation.md, "Navigation errors" and "The
+// TACAN-to-MLS switch-over"): examples/navigation/mls-straight-in.toml and tacan-to-mls.toml pass their
+// comparison (the fixed form and the listing to the bit, float within the declared tolerances), and
+// the estimate's errors and its switch-over transient stay within the figures the docs give.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include "avionics-fixed/navigation.hpp"
+#include "avionics-fixed/program.hpp"
+#include "avionics-fixed/program_navfilter.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "harness/compare.hpp"
+#include "harness/run.hpp"
+#include "harness/scenario.hpp"
+
+using namespace sharp;
+using namespace sharp::harness;
+namespace cell = sharp::stl;
+
+namespace {
+
+RunResult fly(std::string_view example) {
+  static Scenario s;  // the result points to its scenario
+  s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/navigation/" + std::string(example));
+  return run(stoland::program(), s);
+}
+
+std::size_t column(const RunResult& r, int cell_number) {
+  const auto it = std::find(r.cells.begin(), r.cells.end(), cell_number);
+  REQUIRE(it != r.cells.end());
+  return static_cast<std::size_t>(it - r.cells.begin());
+}
+
+double truth(const ConfigRun& c, std::size_t frame, std::string_view name) {
+  const auto it = std::find_if(kTrajectory.begin(), kTrajectory.end(),
+                               [&](const TrajectoryVariable& v) { return v.name == name; });
+  REQUIRE(it != kTrajectory.end());
+  return c.trajectory[frame * kTrajectory.size() + static_cast<std::size_t>(it - kTrajectory.begin())];
+}
+
+void passes(const nlohmann::json& doc) {
+  INFO(doc["verdict"].dump(1));
+  CHECK(doc["verdict"]["pass"].get<bool>());
+}
+
+// The horizontal estimate's error (estimate minus truth) at a frame.
+struct Error2 {
+  double x, y;
+};
+Error2 horizontal_error(const RunResult& r, const ConfigRun& c, std::size_t k) {
+  const std::size_t n = r.cells.size();
+  return {c.at(k, column(r, cell::IXNAV.number), n) - truth(c, k, "x"),
+          c.at(k, column(r, cell::IYNAV.number), n) - truth(c, k, "y")};
+}
+
+}  // namespace
+
+TEST_CASE("the MLS straight-in passes in every form, its navigation errors within the documented bounds",
+          "[navigation][scenario]") {
+  const RunResult r = fly("mls-straight-in.toml");
+  const nlohmann::json doc = comparison_document(r);
+  passes(doc);
+  const nlohmann::json& nav = doc["navigation_error"];
+  REQUIRE(nav.is_object());
+  CHECK(nav["from_s"] == 10.0);
+  REQUIRE(nav["configs"].size() == 3);
+  // docs/navigation.md's table: |mean| + 3 sigma and max |error| per axis (along, cross, height).
+  const double spread[] = {40.0, 15.0, 15.0}, largest[] = {40.0, 15.0, 15.0};
+  for (const auto& c : nav["configs"])
+    for (std::size_t a = 0; a < 3; ++a) {
+      const nlohmann::json& axis = c["axes"][a];
+      INFO(fmt::format("{} {}: mean {}, sigma {}, max {}", c["config"].get<std::string>(),
+                       axis["name"].get<std::string>(), axis["mean"].dump(), axis["sigma"].dump(),
+                       axis["max_abs"].dump()));
+      CHECK(std::fabs(axis["mean"].get<double>()) + 3 * axis["sigma"].get<double>() < spread[a]);
+      CHECK(axis["max_abs"].get<double>() < largest[a]);
+    }
+}
+
+TEST_CASE("the TACAN-to-MLS switch-over passes in every form, its transient within the documented bounds",
+          "[navigation][scenario]") {
+  const RunResult r = fly("tacan-to-mls.toml");
+  passes(comparison_document(r));
+  const std::size_t n = r.cells.size(), navaid = column(r, cell::INAVSL.number);
+  std::map<std::string, std::size_t> switched;
+  for (std::size_t i = 0; i < r.configs.size(); ++i) {
+    const ConfigRun& c = r.configs[i];
+    INFO(c.name);
+    REQUIRE(c.stop.empty());
+    // TACAN from MLSTRY's first frames until the azimuth's coverage; then the MLS, once, for good.
+    std::size_t k = 40;
+    CHECK(c.at(k, navaid, n) == avionics_fixed::kTacan);
+    while (k < c.frames && c.at(k, navaid, n) == avionics_fixed::kTacan) ++k;
+    REQUIRE(k < c.frames);
+    switched[c.name] = k;
+    for (std::size_t j = k; j < c.frames; ++j) {
+      INFO(fmt::format("{:.2f} s", static_cast<double>(j) * r.frame_s));
+      CHECK(c.at(j, navaid, n) == avionics_fixed::kMls);
+    }
+    const double t_switch = static_cast<double>(k) * r.frame_s;
+    CHECK(t_switch > 8.0);
+    CHECK(t_switch < 20.0);
+    // The transient: how far the error moves from its value before the switch over the next 20 s, and
+    // when it last leaves 10 ft of where it settles (its mean over that window's last 5 s).
+    const Error2 before = horizontal_error(r, c, k - 1);
+    const std::size_t window = 400, tail = 100;
+    REQUIRE(k + window <= c.frames);
+    Error2 settled{0, 0};
+    for (std::size_t j = k + window - tail; j < k + window; ++j) {
+      const Error2 e = horizontal_error(r, c, j);
+      settled.x += e.x / tail, settled.y += e.y / tail;
+    }
+    double size = 0, largest_step = 0, duration = 0;
+    Error2 previous = before;
+    for (std::size_t j = k; j < k + window; ++j) {
+      const Error2 e = horizontal_error(r, c, j);
+      size = std::max(size, std::hypot(e.x - before.x, e.y - before.y));
+      largest_step = std::max(largest_step, std::hypot(e.x - previous.x, e.y - previous.y));
+      if (std::hypot(e.x - settled.x, e.y - settled.y) > 10.0) duration = static_cast<double>(j - k + 1) * r.frame_s;
+      previous = e;
+    }
+    INFO(fmt::format("switch at {:.2f} s; error before ({:.1f}, {:.1f}) ft, settled ({:.1f}, {:.1f}) ft; moved by "
+                     "up to {:.1f} ft, largest step a frame {:.2f} ft, settled within 10 ft after {:.2f} s",
+                     t_switch, before.x, before.y, settled.x, settled.y, size, largest_step, duration));
+    // docs/navigation.md's figures: the estimate moves from the TACAN's error to the MLS's, overshooting
+    // as the filter's step response may (at most its position peak gain, 1.47, times the step) plus the
+    // MLS noise, the hold and the fade keep each frame's step small
+    // (a fifth of the step between the fixes' errors taken at once), and it settles onto the MLS
+    // within the fade's 5 s and the 0.25 rad/s pole's settling.
+    const double step_between = std::hypot(before.x - settled.x, before.y - settled.y);
+    CHECK(size < stoland::peak_gains(0.25, 800).position * step_between + 30.0);
+    CHECK(largest_step < 0.2 * step_between);
+    CHECK(duration < 25.0);
+  }
+  // The fixed form and the listing fly the same aircraft to the bit: the same switch frame.
+  CHECK(switched.at("fixed") == switched.at("1819"));
+}
