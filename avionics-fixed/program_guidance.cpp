@@ -16,10 +16,11 @@ namespace fx = sharp::avionics_fixed;
 namespace fl = sharp::avionics_float;
 using harness::cells;
 
-// No listing yet (docs/guidance.md, "Open items"): WPINTZ is not in program() until it has one, since
-// STLEXC calls every routine of the frame and the equivalence test runs every registered routine
-// against its listing.
-constexpr Files kGuidance{"avionics-float/guidance.cpp", "avionics-fixed/guidance.hpp", ""};
+// Not in program() (program_guidance.hpp): the listing takes 2.2 ms a waypoint, so a list of more than
+// about 16 takes the first operate frame past 50 ms (24 alone, a call's limit); and the equivalence test
+// runs every registered routine on draws of up to 30 and the float form against the fixed one, which
+// these fault-heavy draws cannot hold. tests/routines/guidance.cpp checks the listing to the bit.
+constexpr Files kGuidance{"avionics-float/guidance.cpp", "avionics-fixed/guidance.hpp", "avionics-1819/guidance.s"};
 
 // The equivalence draws: waypoints within 3000 ft of the origin, so that 29 legs stay within IWPLI's
 // 131071 ft and every leg within SQRT's domain (46340 ft). Random courses turn beyond 170 deg somewhere

@@ -4,6 +4,7 @@ add_library(sharp_avionics_float
   approach.cpp
   clock.cpp
   engage.cpp
+  g4dbeg.cpp
   guidance.cpp
   hold.cpp
   ils.cpp

@@ -200,3 +200,45 @@ TEST_CASE("COMFIL's errors on the MLS straight-in stay within the documented bou
       CHECK(axis["max_abs"].get<double>() < largest[a]);
     }
 }
+
+// [trim] in_wind (docs/scenarios.md): trimmed in the mean wind the aircraft starts steady through the
+// moving air; trimmed in still air the wind meets it as a step at the first operate frame.
+TEST_CASE("the trim in the wind starts steady, the trim in still air meets the wind as a step", "[trim]") {
+  const auto in_wind = [](const std::string& choice) {
+    return parse_scenario(R"toml(
+name = "trim-in-wind"
+duration_s = 2.0
+[trim]
+veq_kt = 72.0
+height_ft = 2000
+gamma_deg = 0.0
+flaps_deg = 40
+x_ft = -20000
+)toml" + choice + R"toml(
+[environment]
+wind_kt = 15
+[configs]
+fixed = "fixed"
+)toml",
+                          "wind.toml");
+  };
+  const Scenario steady = in_wind(""), step = in_wind("in_wind = false\n");
+  CHECK(steady.trim_in_wind);
+  CHECK_FALSE(step.trim_in_wind);
+  CHECK_FALSE(parse_scenario(write_scenario(step), "again.toml").trim_in_wind);
+  CHECK(parse_scenario(write_scenario(steady), "again.toml").trim_in_wind);
+  CHECK_THROWS_WITH(in_wind("in_wind = 1\n"), Catch::Contains("wind.toml:10:11: 'in_wind' must be true or false"));
+  // The airspeed's largest departure from the trim's 72 kt (from the second frame: the first's air data
+  // are recorded before the environment's first step).
+  const auto departure = [](const Scenario& s) {
+    const RunResult r = run(stoland::program(), s);
+    const std::size_t v = truth_column("airspeed");
+    double worst = 0;
+    for (std::size_t k = 1; k < r.configs[0].frames; ++k)
+      worst = std::max(worst, std::fabs(r.configs[0].trajectory[k * kTrajectory.size() + v] - 72.0));
+    return worst;
+  };
+  // The STOLAND wind is 27 kt at 2000 ft, a headwind here: met as a step it throws the airspeed.
+  CHECK(departure(steady) < 0.5);
+  CHECK(departure(step) > 20.0);
+}

@@ -5,6 +5,7 @@ sharp_test(test_routines fixture.cpp equivalence.cpp behaviour.cpp executive.cpp
            navigation_loop.cpp navigation_scenarios.cpp
            vor.cpp
            guidance.cpp
+           g4dbeg.cpp
            approach.cpp
            # sharp new-routine: tests above this line (docs/new-routine.md)
            LIBS sharp_program sharp_asm sharp_emu fmt::fmt)

@@ -274,6 +274,41 @@ TEST_CASE("WPINTZ's fixed form overflows nowhere on the equivalence draws, fault
   CHECK(computed - faulty > 100);
 }
 
+namespace {
+
+// The listing (avionics-1819/guidance.s) takes 2.2 ms a waypoint and a call stops at the 50 ms frame,
+// so its lists here are cut to 20 waypoints (docs/guidance.md, "The 1819A listing").
+constexpr int kListingWaypoints = 20;
+
+void check_listing(Emulated& emulated, Block in) {
+  set(in, cell::INWP.number, std::min(counts(in, cell::INWP.number), kListingWaypoints));
+  const Block fixed = run_fixed(wpintz(), in);
+  const Block listing = emulated.run(wpintz(), in);
+  for (int c = 1; c <= static_cast<int>(in.size()); ++c) {
+    if (!program().block->covering(c) || word_of(fixed, c) == word_of(listing, c)) continue;
+    INFO("cell " << c << " (" << program().block->covering(c)->name << ")");
+    CHECK(word_of(fixed, c).bits() == word_of(listing, c).bits());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("WPINTZ's listing agrees to the bit with the fixed form", "[guidance]") {
+  Emulated emulated;
+  SECTION("the shipped trajectory") {
+    check_listing(emulated, block_of(shipped()));
+    CHECK(emulated.last().micros < 15000);  // 5 waypoints: about 8.2 ms
+  }
+  SECTION("the equivalence draws, faulty lists included") {
+    std::mt19937_64 rng(1975);
+    for (int k = 0; k < 1000; ++k) check_listing(emulated, random_vector(wpintz(), rng));
+  }
+  SECTION("random flyable lists") {
+    std::mt19937_64 rng(1975);
+    for (int k = 0; k < 300; ++k) check_listing(emulated, flyable(rng));
+  }
+}
+
 TEST_CASE("WPINTZ runs once, in operate", "[guidance]") {
   Block in = block_of(shipped());
   const Block once = run_fixed(wpintz(), in);

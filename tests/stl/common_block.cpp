@@ -164,18 +164,20 @@ TEST_CASE("cells are found by name, alias, element, label and number") {
   CHECK(b.aliases().size() == 2);
 }
 
-TEST_CASE("allocation: report addresses kept, the rest first fit in cell order, deterministic") {
+TEST_CASE("allocation: report addresses kept, the rest first fit in cell order, runs of numbers together, deterministic") {
   AddressPlan plan;
   plan.windows = {{0100, 0117}};  // 16 words
   // A report address inside the window is skipped; an array needs a run of free words.
   std::vector<CellSpec> cells = {cell("IA1", 1), array("IAR", 2, 4), cell("IA6", 6, 010102), cell("IA7", 7),
                                  array("IBR", 8, 3), cell("IA11", 11, 012003)};
   const CommonBlock b = build(cells, plan);
-  CHECK(b.find("IA1")->address == 010100);
-  CHECK(b.find("IAR")->address == 010103);  // 010101 is free but 010102 is taken: the run starts after it
+  // IA1 and IAR (cells 1..5) are a run of numbers, as are IA7 and IBR (7..10): each takes consecutive
+  // words, first fit. 010100..010101 are free but 010102 is taken: the first run starts after it.
+  CHECK(b.find("IA1")->address == 010103);
+  CHECK(b.find("IAR")->address == 010104);
   CHECK(b.find("IA6")->address == 010102);
-  CHECK(b.find("IA7")->address == 010101);  // first fit fills the hole
-  CHECK(b.find("IBR")->address == 010107);
+  CHECK(b.find("IA7")->address == 010110);
+  CHECK(b.find("IBR")->address == 010111);
   CHECK(b.find("IA11")->address == 012003);  // outside the window: kept as given
   CHECK_FALSE(b.find("IA1")->address_from_report);
   CHECK(b.find("IA6")->address_from_report);
@@ -197,9 +199,17 @@ TEST_CASE("allocation: report addresses kept, the rest first fit in cell order, 
 
   // An array does not straddle two windows: it takes the first window with room for it.
   plan.windows = {{0100, 0103}, {0104, 0117}};
-  const CommonBlock split = build({array("IAR", 1, 3), array("IBR", 4, 3)}, plan);
+  const CommonBlock split = build({array("IAR", 1, 3), array("IBR", 5, 3)}, plan);
   CHECK(split.find("IAR")->address == 010100);
   CHECK(split.find("IBR")->address == 010104);
+  // A run of numbers (IAR 1..3, IBR 4..6) takes one window when one has room for it ...
+  const CommonBlock run = build({array("IAR", 1, 3), array("IBR", 4, 3)}, plan);
+  CHECK(run.find("IAR")->address == 010104);
+  CHECK(run.find("IBR")->address == 010107);
+  // ... and is placed cell by cell when none has.
+  const CommonBlock long_run = build({array("IAR", 1, 3), array("IBR", 4, 12)}, plan);
+  CHECK(long_run.find("IAR")->address == 010100);
+  CHECK(long_run.find("IBR")->address == 010104);
   check_refused({array("IBIG", 1, 15)}, "no room for IBIG (15 words) in offsets 0100..0103, 0104..0117 of bank 1", plan);
 }
 

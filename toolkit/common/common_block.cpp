@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -192,13 +193,41 @@ class Builder {
         for (std::uint32_t a = c->address; a < c->address + static_cast<std::uint32_t>(c->count); ++a)
           if (a >= lo && a - lo < t.size()) t[a - lo] = true;
     }
-    for (CellSpec& c : cells)
-      if (c.address == 0) c.address = first_fit(c, taken);
+    // Cells numbered one after another stay one after another in memory, as IA(n) and IA(n+1) are:
+    // a listing may index a run of them from its first (COMFIL's x, y and h), so a run takes one window
+    // when one has room for it.
+    for (std::size_t i = 0; i < cells.size();) {
+      if (cells[i].address != 0) {
+        ++i;
+        continue;
+      }
+      std::size_t end = i + 1;
+      int words = cells[i].count;
+      while (end < cells.size() && cells[end].address == 0 && cells[end].cell == cells[end - 1].cell + cells[end - 1].count)
+        words += cells[end++].count;
+      if (std::optional<std::uint32_t> address = fit(static_cast<std::size_t>(words), taken)) {
+        for (std::size_t k = i; k < end; ++k) {
+          cells[k].address = *address;
+          *address += static_cast<std::uint32_t>(cells[k].count);
+        }
+      } else {  // a run longer than any window's room (the B-3 arrays): its cells one by one
+        for (std::size_t k = i; k < end; ++k) cells[k].address = first_fit(cells[k], taken);
+      }
+      i = end;
+    }
   }
 
   // An array takes consecutive words of one window.
   std::uint32_t first_fit(const CellSpec& c, std::vector<std::vector<bool>>& taken) const {
-    const auto n = static_cast<std::size_t>(c.count);
+    if (std::optional<std::uint32_t> address = fit(static_cast<std::size_t>(c.count), taken)) return *address;
+    std::string windows;
+    for (const Window& w : plan_.windows)
+      windows += fmt::format("{}{:04o}..{:04o}", windows.empty() ? "" : ", ", w.first, w.last);
+    fail(fmt::format("no room for {} ({} words) in offsets {} of bank {}", c.name, c.count, windows, plan_.bank));
+  }
+
+  // The first n free consecutive words of a window, taken; none when no window has them.
+  std::optional<std::uint32_t> fit(std::size_t n, std::vector<std::vector<bool>>& taken) const {
     for (std::size_t w = 0; w < taken.size(); ++w) {
       std::size_t run = 0;
       for (std::size_t i = 0; i < taken[w].size(); ++i) {
@@ -210,10 +239,7 @@ class Builder {
         return absolute(plan_.windows[w].first) + static_cast<std::uint32_t>(start);
       }
     }
-    std::string windows;
-    for (const Window& w : plan_.windows)
-      windows += fmt::format("{}{:04o}..{:04o}", windows.empty() ? "" : ", ", w.first, w.last);
-    fail(fmt::format("no room for {} ({} words) in offsets {} of bank {}", c.name, c.count, windows, plan_.bank));
+    return std::nullopt;
   }
 
   std::string_view block_;

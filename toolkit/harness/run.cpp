@@ -47,6 +47,16 @@ env::EnvironmentConfig environment_config(const Scenario& s) {
   return c;
 }
 
+// The scenario's trim, in the mean wind at its height unless it asks for still air.
+aircraft::TrimRequest trim_request(const Scenario& s) {
+  aircraft::TrimRequest request = s.trim;
+  if (s.trim_in_wind) {
+    const env::EnvironmentConfig c = environment_config(s);
+    request.wind_fps = env::WindModel(c.wind, c.airfield.runway_heading_mag_rad).at(s.trim.height_ft).wind_fps;
+  }
+  return request;
+}
+
 // One computer on one aircraft: the avionics, its interface, and where its histories go.
 struct Station {
   ConfigRun* run;
@@ -285,7 +295,7 @@ RunResult run(const Program& program, const Scenario& scenario, const RunOptions
   const aircraft::AircraftModel model(aircraft_config);
   aircraft::TrimResult trim;
   try {
-    trim = aircraft::trim(model, scenario.trim);
+    trim = aircraft::trim(model, trim_request(scenario));
   } catch (const SourceError&) {
     throw;
   } catch (const Error& e) {  // at the deck's TRIM card, or the scenario's [trim]

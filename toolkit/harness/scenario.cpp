@@ -102,11 +102,15 @@ class Reader {
   std::string file_;
 };
 
-void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& trim) {
+void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& trim, bool& in_wind) {
   r.keys(t,
          {"veq_kt", "height_ft", "gamma_deg", "flaps_deg", "psi_deg", "x_ft", "y_ft", "gear_down", "max_iterations",
-          "deltrim_min_rad", "deltrim_max_rad", "pclp_min_deg", "pclp_max_deg", "theta_min_deg", "theta_max_deg"},
+          "deltrim_min_rad", "deltrim_max_rad", "pclp_min_deg", "pclp_max_deg", "theta_min_deg", "theta_max_deg",
+          "in_wind"},
          "[trim]");
+  std::optional<bool> wind = in_wind;
+  r.boolean(t, "in_wind", wind);
+  in_wind = *wind;
   std::int64_t iterations = trim.max_iterations;
   r.integer(t, "max_iterations", 1, iterations);
   if (iterations > 100000) r.fail(*t.get("max_iterations"), "max_iterations is at most 100000");
@@ -452,7 +456,7 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   }
   const toml::table* trim = r.table(doc, "trim");
   if (!trim) throw SourceError({file.string(), 1, 1}, "a scenario needs a [trim] table (the initial condition)");
-  read_trim(r, *trim, s.trim);
+  read_trim(r, *trim, s.trim, s.trim_in_wind);
   s.trim_pos = r.pos(*trim);
   if (const toml::table* e = r.table(doc, "environment")) read_environment(r, *e, s.environment);
   if (const toml::table* i = r.table(doc, "interface")) read_interface(r, *i, s.interface);
@@ -568,6 +572,7 @@ std::string write_scenario(const Scenario& s) {
                      s.ic_frames, s.seed, toml_string(mode_name(s.mode)), toml_string(s.tracing == Tracing::off ? "off" : "record"));
   if (!s.flying.empty()) out += fmt::format("flying = {}\n", toml_string(s.flying));
   write_trim(out, s.trim);
+  if (!s.trim_in_wind) out += "in_wind = false\n";
   out += "\n[environment]\n";
   static constexpr std::array<std::string_view, 3> kSeverity{"light", "moderate", "severe"};
   out += fmt::format("turbulence = {}\nwind_kt = {}\n",

@@ -1,0 +1,71 @@
+// G4DBEG (issue 8 item 2, docs/guidance.md "G4DBEG") registered in its float and fixed forms with its
+// cells and the float-against-fixed tolerances and their reasons.
+#include "avionics-fixed/program_g4dbeg.hpp"
+
+#include <string_view>
+
+#include "avionics-fixed/g4dbeg.hpp"
+#include "avionics-fixed/registration.hpp"
+#include "avionics-float/g4dbeg.hpp"
+
+namespace sharp::stoland {
+namespace {
+
+namespace cell = sharp::stl;
+namespace fx = sharp::avionics_fixed;
+namespace fl = sharp::avionics_float;
+using harness::cells;
+
+// No listing yet (docs/guidance.md "G4DBEG"): not in program(), whose routines all have one.
+constexpr Files kG4dbeg{"avionics-float/g4dbeg.cpp", "avionics-fixed/g4dbeg.hpp", ""};
+
+// Float against fixed, measured by tests/routines/g4dbeg.cpp on 3000 random states about the shipped
+// trajectory (the fixed WPINTZ's words for both forms: the trajectory's own differences are
+// program_guidance.cpp's) and along it; each bound is the largest seen with a margin.
+constexpr std::string_view kCross =
+    "the legs' unit vectors at 2**15 (WPINTZ's leg()) times up to 500 ft, the arcs' rounded root: 1.03 counts seen";
+constexpr std::string_view kStation =
+    "the arcs' R x angle / 20626 truncated (twice) and the swept angle's ATAN2 (0.006 deg) times R: 1.28 counts seen";
+constexpr std::string_view kHeight =
+    "h_ref's product and quotient truncated, and the station's error times the slope: 1.31 counts seen";
+constexpr std::string_view kCourse = "the swept angle's ATAN2 (WPINTZ's series, 2.3 counts at most): 1.97 counts seen";
+constexpr std::string_view kBank = "V**2 / 8 / R truncated, 40218 for 40217.5 and the ATAN2: 2.38 counts seen (V to 250 ft/s)";
+constexpr std::string_view kPhantom =
+    "the schedule's time IG4TIM / 2 truncated to IWPTI's 0.1 s (up to 6 ft at 72 kt), the fraction at 2**15 and "
+    "the advance's V x frames / 2**5: 7.8 counts seen";
+constexpr std::string_view kAlong = "IG4SRF's and IG4SAC's errors: 8.1 counts seen";
+constexpr std::string_view kReferenceSpeed = "the fraction at 2**15 times the speed change, truncated: 1.01 counts seen";
+constexpr std::string_view kSpeed =
+    "IG4DS's 8 ft times K_s (0.99 counts per ft) and the gain's product truncated: 5.6 counts seen";
+constexpr std::string_view kTime = "IG4DS's error over V_ref and the quotient truncated: 1.49 counts seen";
+
+}  // namespace
+
+harness::RoutineSpec g4dbeg_routine() {
+  harness::RoutineSpec r = spec("G4DBEG",
+                                "4D guidance: the active segment with sequencing, cross-track, along-path and altitude "
+                                "errors, reference course and bank; the phantom every 10 s, the speed command "
+                                "5 times a second, the times of arrival",
+                                &fl::g4dbeg, SHARP_FIXED_FORM(fx::g4dbeg), kG4dbeg);
+  r.inputs = {cells(cell::IMODE, -1, 1),        cells(cell::IWPVAL, kDiscrete, 0),
+              cells(cell::IWPERR, 0, 0),        cells(cell::INWP, 2, 30),
+              cells(cell::IXNAV, -20000, 0),    cells(cell::IYNAV, -25000, 2000),
+              cells(cell::IHNAV, 0, 2500),      cells(cell::IVGNAV, 90, 170),
+              cells(cell::IWPXI),  cells(cell::IWPYI),  cells(cell::IWPZI),  cells(cell::IWPRI),
+              cells(cell::IWPVI),  cells(cell::IWPTI),  cells(cell::IWPVMN), cells(cell::IWPVMX),
+              cells(cell::IWPCI),  cells(cell::IWPDI),  cells(cell::IWPXRI), cells(cell::IWPYRI),
+              cells(cell::IWPLI)};
+  r.outputs = {cells(cell::IG4EY),  cells(cell::IG4SAC), cells(cell::IG4EH),  cells(cell::IG4PSR),
+               cells(cell::IG4PHR), cells(cell::IG4SRF), cells(cell::IG4DS),  cells(cell::IG4VC),
+               cells(cell::IG4DT),  cells(cell::IG4ETA), cells(cell::IG4ETL)};
+  r.state = {cells(cell::IG4WP, 0, 0), cells(cell::IG4ARC, 0, 0), cells(cell::IG4SPH), cells(cell::IG4VR),
+             cells(cell::IG4TIM),      cells(cell::IG4CNT, 0, 0)};
+  r.tolerances = {{"IG4EY", 3, kCross},     {"IG4SAC", 4, kStation},  {"IG4EH", 4, kHeight},
+                  {"IG4PSR", 4, kCourse},   {"IG4PHR", 4, kBank},     {"IG4SPH", 12, kPhantom},
+                  {"IG4SRF", 12, kPhantom}, {"IG4DS", 12, kAlong},    {"IG4VR", 2, kReferenceSpeed},
+                  {"IG4VC", 9, kSpeed},     {"IG4DT", 3, kTime},      {"IG4ETA", 3, kTime},
+                  {"IG4ETL", 3, kTime}};
+  return r;
+}
+
+}  // namespace sharp::stoland

@@ -1,0 +1,368 @@
+// G4DBEG, the 4D guidance (docs/guidance.md "G4DBEG"): the path following on the shipped terminal-area
+// trajectory against a walk along it built independently (lines between the tangent points along the
+// courses' cos and sin, arcs by rotating the entry radius about the centre, the along-path distance
+// summed step by step), the sequencing at the segments' ends, the phantom against the schedule's
+// kinematics, the speed command's gain, limits and rate, and the fixed form against the float form.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "aircraft/units.hpp"
+#include "avionics-fixed/program_g4dbeg.hpp"
+#include "avionics-fixed/program_guidance.hpp"
+#include "fixed/fixed.hpp"
+#include "harness/cells.hpp"
+#include "harness/scenario.hpp"
+#include "tests/routines/fixture.hpp"
+
+using namespace sharp;
+using namespace sharp::routines_test;
+namespace cell = sharp::stl;
+
+namespace {
+
+constexpr double kDegPerRad = aircraft::kDegPerRad;
+constexpr double kFtPerSecondPerKt = 1.68781;
+constexpr double kGravity = 32.174;
+
+const harness::RoutineSpec& wpintz() {
+  static const harness::RoutineSpec r = stoland::wpintz_routine();
+  return r;
+}
+
+const harness::RoutineSpec& g4dbeg() {
+  static const harness::RoutineSpec r = stoland::g4dbeg_routine();
+  return r;
+}
+
+template <class Array>
+int element(const Array& array, int i) {
+  return array.first() + i - 1;
+}
+
+// The shipped trajectory's cells on BLOCK DATA, in operate, before WPINTZ.
+Block shipped() {
+  const harness::Scenario s =
+      harness::load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/stol-terminal-area.toml");
+  Block b = block_data();
+  for (const harness::CellValue& v : s.cells) {
+    const std::optional<int> n = harness::find_cell(*program().block, v.cell);
+    REQUIRE(n);
+    set(b, *n, v.value);
+  }
+  set(b, cell::IMODE.number, 1);
+  return b;
+}
+
+// The float block after the float WPINTZ; the word block after the fixed one.
+using Floats = std::vector<double>;
+double& at(Floats& f, int number) { return f[static_cast<std::size_t>(number) - 1]; }
+double at(const Floats& f, int number) { return f[static_cast<std::size_t>(number) - 1]; }
+
+// One point of the walk along the trajectory, with the segment that holds it.
+struct Sample {
+  double x, y, s, course;  // course: the path's tangent, deg
+  int waypoint;
+  bool arc;
+  double to_ends;  // distance along the path to the nearer end of its segment
+};
+
+double wrap(double deg) {
+  while (deg > 180) deg -= 360;
+  while (deg < -180) deg += 360;
+  return deg;
+}
+
+// The walk: lines from T2(i-1) to T1(i) along the course's unit vector, arcs at i rotating T1 about
+// the centre by the turn; s summed from the points (chords of 1 ft steps on the arcs).
+std::vector<Sample> walk(const Floats& f, double step) {
+  const int n = static_cast<int>(at(f, cell::INWP.number));
+  const auto wp = [&](const auto& array, int i) { return at(f, element(array, i)); };
+  std::vector<Sample> out;
+  double s = 0, px = wp(cell::IWPXI, 1), py = wp(cell::IWPYI, 1);
+  const auto add = [&](double x, double y, double course, int i, bool arc, double from_start, double length) {
+    s += std::hypot(x - px, y - py);
+    px = x;
+    py = y;
+    out.push_back({x, y, s, course, i, arc, std::min(from_start, length - from_start)});
+  };
+  for (int i = 2; i <= n; ++i) {
+    const double c = wp(cell::IWPCI, i - 1) / kDegPerRad, ux = std::cos(c), uy = std::sin(c);
+    const double x0 = wp(cell::IWPXI, i - 1) + wp(cell::IWPDI, i - 1) * ux, y0 = wp(cell::IWPYI, i - 1) + wp(cell::IWPDI, i - 1) * uy;
+    const double x1 = wp(cell::IWPXI, i) - wp(cell::IWPDI, i) * ux, y1 = wp(cell::IWPYI, i) - wp(cell::IWPDI, i) * uy;
+    const double length = std::hypot(x1 - x0, y1 - y0);
+    for (double a = step / 2; a < length; a += step) add(x0 + a * ux, y0 + a * uy, wp(cell::IWPCI, i - 1), i, false, a, length);
+    if (i == n) break;
+    const double turn = wrap(wp(cell::IWPCI, i) - wp(cell::IWPCI, i - 1)), radius = wp(cell::IWPRI, i);
+    const double cx = wp(cell::IWPXRI, i), cy = wp(cell::IWPYRI, i), arc = radius * std::abs(turn) / kDegPerRad;
+    for (double a = 0.5; a < arc; a += 1) {
+      const double phi = (turn < 0 ? -a : a) / radius;
+      const double rx = x1 - cx, ry = y1 - cy;
+      add(cx + rx * std::cos(phi) - ry * std::sin(phi), cy + rx * std::sin(phi) + ry * std::cos(phi),
+          wrap(wp(cell::IWPCI, i - 1) + phi * kDegPerRad), i, true, a, arc);
+    }
+  }
+  return out;
+}
+
+// h_ref: linear in s between the stations IWPLI, IWPZI.
+double height_at(const Floats& f, double s) {
+  const int n = static_cast<int>(at(f, cell::INWP.number));
+  for (int k = 2; k <= n; ++k) {
+    const double l0 = at(f, element(cell::IWPLI, k - 1)), l1 = at(f, element(cell::IWPLI, k));
+    if (s < l1 || k == n) {
+      const double z0 = at(f, element(cell::IWPZI, k - 1)), z1 = at(f, element(cell::IWPZI, k));
+      return z0 + (z1 - z0) * std::clamp((s - l0) / (l1 - l0), 0.0, 1.0);
+    }
+  }
+  return at(f, element(cell::IWPZI, 1));
+}
+
+void place(Floats& f, double x, double y, double h) {
+  at(f, cell::IXNAV.number) = x;
+  at(f, cell::IYNAV.number) = y;
+  at(f, cell::IHNAV.number) = h;
+}
+
+double tolerance_lsb(int cell_number) {
+  const common::CellSpec* spec = program().block->covering(cell_number);
+  for (const harness::Tolerance& t : g4dbeg().tolerances)
+    if (spec && spec->name == t.cell) return t.lsb;
+  return 0;
+}
+
+// The largest float-against-fixed difference seen per written cell, in LSBs.
+struct Worst {
+  std::vector<double> lsbs = std::vector<double>(2000, 0.0);
+  void report() const {
+    for (int n : written_cells(g4dbeg()))
+      if (lsbs[static_cast<std::size_t>(n)] > 0)
+        std::printf("G4DBEG float-fixed %s: %.2f LSB\n", std::string(program().block->covering(n)->name).c_str(),
+                    lsbs[static_cast<std::size_t>(n)]);
+  }
+};
+
+void check_fixed_against_float(const Block& in, Worst& worst) {
+  const Block fixed = run_fixed(g4dbeg(), in);
+  {
+    fixed::Context context;
+    const fixed::Scope scope(context);
+    Block recorded = in;
+    g4dbeg().fixed.recording(recorded);
+    INFO((context.overflows().empty() ? std::string() : context.overflows().front().describe()));
+    CHECK(context.overflow_count() == 0);
+    CHECK(recorded == fixed);
+  }
+  const Floats floating = run_float(g4dbeg(), in);
+  for (int n : written_cells(g4dbeg())) {
+    const double lsb = program().block->covering(n)->lsb();
+    const double difference = std::abs(at(floating, n) - physical(fixed, n));
+    worst.lsbs[static_cast<std::size_t>(n)] = std::max(worst.lsbs[static_cast<std::size_t>(n)], difference / lsb);
+    INFO("cell " << n << " (" << program().block->covering(n)->name << ") float " << at(floating, n) << " fixed "
+                 << physical(fixed, n));
+    CHECK(difference <= (tolerance_lsb(n) + 1e-6) * lsb);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("G4DBEG on the shipped path: no cross-track or altitude error, the walk's distance, its segments", "[g4dbeg]") {
+  Floats f = run_float(wpintz(), shipped());
+  REQUIRE(at(f, cell::IWPERR.number) == 0);
+  at(f, cell::IVGNAV.number) = 72 * kFtPerSecondPerKt;
+  const std::vector<Sample> path = walk(f, 5);
+  REQUIRE(path.size() > 6000);
+  int sequenced = 0, prior_waypoint = 2;
+  bool prior_arc = false;
+  for (const Sample& p : path) {
+    place(f, p.x, p.y, height_at(f, p.s));
+    const Floats before = f;
+    g4dbeg().floating(f);
+    INFO("s " << p.s << " waypoint " << p.waypoint << (p.arc ? " arc" : " line"));
+    REQUIRE(at(f, cell::IG4WP.number) == p.waypoint);
+    REQUIRE((at(f, cell::IG4ARC.number) != 0) == p.arc);
+    if (p.waypoint != prior_waypoint || p.arc != prior_arc) ++sequenced;
+    prior_waypoint = p.waypoint;
+    prior_arc = p.arc;
+    CHECK(std::abs(at(f, cell::IG4EY.number)) < 1e-6);
+    CHECK(std::abs(at(f, cell::IG4EH.number)) < 0.01);  // the walk's chords against the arcs: under 0.05 ft of s
+    CHECK(std::abs(at(f, cell::IG4SAC.number) - p.s) < 0.05);
+    CHECK(std::abs(wrap(at(f, cell::IG4PSR.number) - p.course)) < 1e-6);
+    const double bank = std::atan(std::pow(72 * kFtPerSecondPerKt, 2) / (kGravity * 1500)) * kDegPerRad;
+    const double turn = wrap(at(f, element(cell::IWPCI, p.waypoint)) - at(f, element(cell::IWPCI, p.waypoint - 1)));
+    CHECK(at(f, cell::IG4PHR.number) == Approx(p.arc ? std::copysign(bank, turn) : 0.0).margin(1e-9));
+    // The same point offset to the right of the path: the offset, at the same distance along it.
+    for (const double offset : {-300.0, -40.0, 25.0, 300.0}) {
+      Floats moved = before;
+      const double right = (p.course + 90) / kDegPerRad;
+      place(moved, p.x + offset * std::cos(right), p.y + offset * std::sin(right), height_at(f, p.s) + 10);
+      g4dbeg().floating(moved);
+      CHECK(at(moved, cell::IG4EY.number) == Approx(offset).margin(1e-6));
+      CHECK(at(moved, cell::IG4SAC.number) == Approx(at(f, cell::IG4SAC.number)).margin(1e-6));
+      CHECK(at(moved, cell::IG4EH.number) == Approx(10).margin(1e-6));
+    }
+  }
+  // line 2, arc 2, line 3, arc 3, line 4 (waypoint 4's turn of 0 has no arc), line 5
+  CHECK(sequenced == 5);
+  CHECK(path.back().s == Approx(at(f, element(cell::IWPLI, 5))).margin(5));  // the last step's 5 ft
+}
+
+TEST_CASE("G4DBEG's along-path position is each waypoint's station at the midpoint of its turn", "[g4dbeg]") {
+  Floats f = run_float(wpintz(), shipped());
+  for (int i = 2; i <= 3; ++i) {
+    const double turn = wrap(at(f, element(cell::IWPCI, i)) - at(f, element(cell::IWPCI, i - 1)));
+    const double half = (at(f, element(cell::IWPCI, i - 1)) + turn / 2 + (turn < 0 ? 90 : -90)) / kDegPerRad;
+    const double r = at(f, element(cell::IWPRI, i));
+    Floats g = f;
+    at(g, cell::IG4WP.number) = i;
+    at(g, cell::IG4ARC.number) = -1;
+    place(g, at(f, element(cell::IWPXRI, i)) + r * std::cos(half), at(f, element(cell::IWPYRI, i)) + r * std::sin(half),
+          at(f, element(cell::IWPZI, i)));
+    g4dbeg().floating(g);
+    INFO("waypoint " << i);
+    CHECK(at(g, cell::IG4SAC.number) == Approx(at(f, element(cell::IWPLI, i))).margin(1e-6));
+    CHECK(at(g, cell::IG4EH.number) == Approx(0).margin(1e-6));
+    CHECK(at(g, cell::IG4EY.number) == Approx(0).margin(1e-6));
+  }
+}
+
+TEST_CASE("G4DBEG's phantom follows the schedule's constant acceleration every 10 s", "[g4dbeg]") {
+  Floats f = run_float(wpintz(), shipped());
+  place(f, at(f, element(cell::IWPXI, 1)), at(f, element(cell::IWPYI, 1)), 2100);
+  g4dbeg().floating(f);  // the first frame: IG4TIM from IWPTI(1), the phantom at waypoint 1
+  CHECK(at(f, cell::IG4SPH.number) == Approx(0).margin(1e-9));
+  CHECK(at(f, cell::IG4VR.number) == Approx(72));
+  // On the final segment the schedule slows from 70 to 65 kt: s = L + 1.68781 (V1 t + (V2 - V1) t**2 / (2 T)).
+  const double t4 = at(f, element(cell::IWPTI, 4)), t5 = at(f, element(cell::IWPTI, 5));
+  for (const double fraction : {0.0, 0.3, 0.75}) {
+    Floats g = f;
+    const double tau = fraction * (t5 - t4);
+    at(g, cell::IG4TIM.number) = t4 + tau;
+    at(g, cell::IG4CNT.number) = 0;
+    g4dbeg().floating(g);
+    const double v1 = at(f, element(cell::IWPVI, 4)), v2 = at(f, element(cell::IWPVI, 5));
+    CHECK(v1 == Approx(70));
+    CHECK(v2 == Approx(65));
+    CHECK(at(g, cell::IG4SPH.number) ==
+          Approx(at(f, element(cell::IWPLI, 4)) + kFtPerSecondPerKt * (v1 * tau + (v2 - v1) * tau * tau / (2 * (t5 - t4)))).margin(1e-6));
+    CHECK(at(g, cell::IG4VR.number) == Approx(v1 + (v2 - v1) * fraction));
+  }
+  // Held still for 400 frames: the phantom is recomputed at frames 0 and 200, the speed law runs on every
+  // 4th frame (IG4SRF moves then only), and the phantom advances at V_ref in between.
+  int updates = 0, speed_frames = 0;
+  for (int frame = 0; frame < 400; ++frame) {
+    const double sph = at(f, cell::IG4SPH.number), srf = at(f, cell::IG4SRF.number);
+    const int count = static_cast<int>(at(f, cell::IG4CNT.number));
+    g4dbeg().floating(f);
+    if (at(f, cell::IG4SPH.number) != sph) ++updates;
+    if (at(f, cell::IG4SRF.number) != srf) {
+      ++speed_frames;
+      CHECK(count % 4 == 0);
+      CHECK(at(f, cell::IG4SRF.number) ==
+            Approx(at(f, cell::IG4SPH.number) + at(f, cell::IG4VR.number) * kFtPerSecondPerKt * count * 0.05));
+    }
+  }
+  CHECK(updates == 2);
+  CHECK(speed_frames >= 99);  // 100, less the first if the phantom stood still there
+  CHECK(at(f, cell::IG4TIM.number) == Approx(401 * 0.05));
+}
+
+TEST_CASE("G4DBEG's speed command is V_ref - delta s / 60 s within the waypoint's window", "[g4dbeg]") {
+  Floats f = run_float(wpintz(), shipped());
+  at(f, cell::IG4WP.number) = 2;
+  at(f, cell::IG4CNT.number) = 4;
+  at(f, cell::IG4SPH.number) = 1000;
+  at(f, cell::IG4VR.number) = 72;
+  const double c = at(f, element(cell::IWPCI, 1)) / kDegPerRad;
+  const auto command = [&](double s, double vmin, double vmax) {
+    Floats g = f;
+    at(g, element(cell::IWPVMN, 2)) = vmin;
+    at(g, element(cell::IWPVMX, 2)) = vmax;
+    place(g, at(f, element(cell::IWPXI, 1)) + s * std::cos(c), at(f, element(cell::IWPYI, 1)) + s * std::sin(c), 2000);
+    g4dbeg().floating(g);
+    CHECK(at(g, cell::IG4SRF.number) == Approx(1000 + 72 * kFtPerSecondPerKt * 4 * 0.05));
+    CHECK(at(g, cell::IG4DS.number) == Approx(s - at(g, cell::IG4SRF.number)));
+    return at(g, cell::IG4VC.number);
+  };
+  const double srf = 1000 + 72 * kFtPerSecondPerKt * 0.2;
+  CHECK(command(1500, 60, 80) == Approx(72 - (1500 - srf) / 60 / kFtPerSecondPerKt));  // ahead: slower
+  CHECK(command(500, 60, 80) == Approx(72 + (srf - 500) / 60 / kFtPerSecondPerKt));    // behind: faster
+  CHECK(command(3500, 65, 75) == Approx(65));
+  CHECK(command(10, 65, 75) == Approx(75));
+  CHECK(command(10, 65, 0) == Approx(72 + (srf - 10) / 60 / kFtPerSecondPerKt));  // no upper limit
+  // Not a 4th frame: the command stands.
+  Floats g = f;
+  at(g, cell::IG4CNT.number) = 5;
+  at(g, cell::IG4VC.number) = 99;
+  g4dbeg().floating(g);
+  CHECK(at(g, cell::IG4VC.number) == 99);
+  // The time error and the arrivals at the phantom's update: delta s over V_ref.
+  Floats h = f;
+  at(h, cell::IG4CNT.number) = 0;
+  at(h, cell::IG4TIM.number) = 20;
+  place(h, at(f, element(cell::IWPXI, 1)) + 2000 * std::cos(c), at(f, element(cell::IWPYI, 1)) + 2000 * std::sin(c), 2000);
+  g4dbeg().floating(h);
+  const double ds = at(h, cell::IG4DS.number);
+  CHECK(ds == Approx(2000 - 20 * 72 * kFtPerSecondPerKt));
+  CHECK(at(h, cell::IG4DT.number) == Approx(ds / (72 * kFtPerSecondPerKt)));
+  CHECK(at(h, cell::IG4ETA.number) == Approx(at(f, element(cell::IWPTI, 2)) - at(h, cell::IG4DT.number)));
+  CHECK(at(h, cell::IG4ETL.number) == Approx(at(f, element(cell::IWPTI, 5)) - at(h, cell::IG4DT.number)));
+}
+
+TEST_CASE("G4DBEG's fixed form follows the shipped path as the float form does", "[g4dbeg]") {
+  Block b = run_fixed(wpintz(), shipped());
+  const Floats f = run_float(wpintz(), shipped());
+  set(b, cell::IVGNAV.number, 72 * kFtPerSecondPerKt);
+  Worst worst;
+  for (const Sample& p : walk(f, 10)) {
+    set(b, cell::IXNAV.number, p.x);
+    set(b, cell::IYNAV.number, p.y);
+    set(b, cell::IHNAV.number, height_at(f, p.s));
+    check_fixed_against_float(b, worst);
+    b = run_fixed(g4dbeg(), b);
+    INFO("s " << p.s);
+    if (p.to_ends > 20) {
+      CHECK(counts(b, cell::IG4WP.number) == p.waypoint);
+      CHECK((counts(b, cell::IG4ARC.number) != 0) == p.arc);
+    }
+    CHECK(std::abs(physical(b, cell::IG4EY.number)) <= 6);   // IXNAV's 4 ft counts, and the trajectory's
+    CHECK(std::abs(physical(b, cell::IG4SAC.number) - p.s) <= 8);
+  }
+  worst.report();
+}
+
+TEST_CASE("G4DBEG's fixed form is within its declared LSBs of the float form, and overflows nowhere, on random states", "[g4dbeg]") {
+  const Block trajectory = run_fixed(wpintz(), shipped());
+  const Floats f = run_float(wpintz(), shipped());
+  const std::vector<Sample> path = walk(f, 5);
+  std::mt19937_64 rng(1975);
+  std::uniform_real_distribution<double> unit(0, 1);
+  const auto between = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  Worst worst;
+  int drawn = 0;
+  while (drawn < 3000) {
+    const Sample& p = path[static_cast<std::size_t>(unit(rng) * static_cast<double>(path.size()))];
+    if (p.to_ends < 40) continue;
+    ++drawn;
+    Block b = trajectory;
+    const double offset = between(-500, 500), right = (p.course + 90) / kDegPerRad;
+    set(b, cell::IXNAV.number, p.x + offset * std::cos(right));
+    set(b, cell::IYNAV.number, p.y + offset * std::sin(right));
+    set(b, cell::IHNAV.number, between(0, 2500));
+    set(b, cell::IVGNAV.number, between(50, 250));
+    set(b, cell::IG4WP.number, p.waypoint);
+    set(b, cell::IG4ARC.number, p.arc ? -1 : 0);
+    set(b, cell::IG4TIM.number, between(0, 320));
+    set_counts(b, cell::IG4CNT.number, static_cast<int>(unit(rng) * 200));
+    set(b, cell::IG4SPH.number, between(0, 34000));
+    set(b, cell::IG4VR.number, between(50, 200));
+    check_fixed_against_float(b, worst);
+  }
+  worst.report();
+}
