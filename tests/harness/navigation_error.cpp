@@ -222,9 +222,9 @@ fixed = "fixed"
 )toml",
                           "wind.toml");
   };
-  const Scenario steady = in_wind(""), step = in_wind("in_wind = false\n");
+  const Scenario steady = in_wind("in_wind = true\n"), step = in_wind("");
   CHECK(steady.trim_in_wind);
-  CHECK_FALSE(step.trim_in_wind);
+  CHECK_FALSE(step.trim_in_wind);  // the default: still air
   CHECK_FALSE(parse_scenario(write_scenario(step), "again.toml").trim_in_wind);
   CHECK(parse_scenario(write_scenario(steady), "again.toml").trim_in_wind);
   CHECK_THROWS_WITH(in_wind("in_wind = 1\n"), Catch::Contains("wind.toml:10:11: 'in_wind' must be true or false"));
