@@ -200,12 +200,17 @@ struct Source {
   std::string_view fix;
 };
 
-// A state's loop difference in feet (or ft/s, ft/s**2): the largest over the sources of an axis.
-double carried(const std::vector<harness::RoutineSpec>& area, std::span<const Source> sources, double lag_frames,
-               double PeakGains::*state) {
-  double worst = 0;
-  for (const Source& s : sources)
-    worst = std::max(worst, peak_gains(s.omega, lag_frames).*state * fix_difference_ft(area, s.fix));
+// Each state's loop difference in feet (or ft/s, ft/s**2): the largest over the sources of an axis of
+// the peak gain times the source's fix difference.
+PeakGains carried(const std::vector<harness::RoutineSpec>& area, std::span<const Source> sources, double lag_frames) {
+  PeakGains worst{0, 0, 0, 0, 0};
+  for (const Source& s : sources) {
+    const PeakGains g = peak_gains(s.omega, lag_frames);
+    const double d = fix_difference_ft(area, s.fix);
+    for (double PeakGains::*state :
+         {&PeakGains::position, &PeakGains::velocity, &PeakGains::bias, &PeakGains::residual, &PeakGains::wind})
+      worst.*state = std::max(worst.*state, g.*state * d);
+  }
   return worst;
 }
 
@@ -255,20 +260,15 @@ void derive_loop_tolerances(std::vector<harness::RoutineSpec>& area,
   double velocity[3] = {}, wind_ft_s[2] = {};
   for (std::size_t a = 0; a < 3; ++a) {
     const Axis& axis = kAxes[a];
-    const auto loop = [&](std::string_view cell, double PeakGains::*state) {
-      const double physical = carried(area, axis.sources, lag->second, state);
-      return std::pair{physical, counts(cell, physical)};
-    };
-    velocity[a] = loop(axis.velocity, &PeakGains::velocity).first;
-    for (const auto& [cell, state] : {std::pair{axis.position, &PeakGains::position},
-                                      std::pair{axis.velocity, &PeakGains::velocity},
-                                      std::pair{axis.residual, &PeakGains::residual},
-                                      std::pair{axis.bias, &PeakGains::bias}})
-      set_loop(comfil, cell, loop(cell, state).second, kFixCarried);
+    const PeakGains worst = carried(area, axis.sources, lag->second);
+    velocity[a] = worst.velocity;
+    set_loop(comfil, axis.position, counts(axis.position, worst.position), kFixCarried);
+    set_loop(comfil, axis.velocity, counts(axis.velocity, worst.velocity), kFixCarried);
+    set_loop(comfil, axis.residual, counts(axis.residual, worst.residual), kFixCarried);
+    set_loop(comfil, axis.bias, counts(axis.bias, worst.bias), kFixCarried);
     if (axis.wind.empty()) continue;
-    const auto [physical, lsb] = loop(axis.wind, &PeakGains::wind);
-    wind_ft_s[a] = physical;
-    set_loop(wind, axis.wind, lsb, kWindCarried);
+    wind_ft_s[a] = worst.wind;
+    set_loop(wind, axis.wind, counts(axis.wind, worst.wind), kWindCarried);
   }
   set_loop(comfil, "INAVSW", fx::kSwitchClockMax, kSwitchFrame);
   harness::RoutineSpec& inergm = find(area, "INERGM");
