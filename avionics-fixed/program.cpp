@@ -65,6 +65,10 @@ constexpr std::string_view kWashoutCommandDrift =
 // for it (program_vertical.cpp, "kDrift").
 constexpr std::string_view kCommandFollowerDrift =
     "the rate-limited command steps to ITHCOM count for count: it inherits the vertical laws' 40 counts of ITHCOM";
+// Its step is ITHCOM less the rate-limited command, each within 40 counts.
+constexpr std::string_view kCommandStepDrift =
+    "the step ITHCOM - IZG(1) up to the rate limit: both carry the vertical laws' 40 counts of drift";
+constexpr std::string_view kServoRounding = "the servo command's rounding to the 0.01654 deg count";
 
 constexpr double kMode = -1, kOperate = 1;
 
@@ -196,7 +200,10 @@ harness::RoutineSpec pitatt() {
               cells(cell::IKTHTI, 0, 0.1), cells(cell::IKTHT, 0, 5)};
   r.outputs = {cells(cell::IDTHCM), cells(cell::IDZTHI), cells(cell::IDELAP)};
   r.state = {cells(cell::ITHCOM, -30, 30), cells(cell::ITHCMR, -15, 15), cells(cell::IZTHI, -10, 10)};
-  r.tolerances = {{"ITHCMR", 40, kCommandFollowerDrift}, {"IZTHI", 40, kIntegralDrift}, {"IDELAP", 40, kIntegralDrift}};
+  r.tolerances = {{"ITHCMR", 40, kCommandFollowerDrift, 0, {}, kOpenInLockstep},
+                  {"IDTHCM", 0, {}, 80, kCommandStepDrift},
+                  {"IZTHI", 40, kIntegralDrift, 0, {}, kOpenInLockstep},
+                  {"IDELAP", 40, kIntegralDrift, 0, {}, kOpenInLockstep}};
   return r;
 }
 
@@ -207,6 +214,7 @@ harness::RoutineSpec pitsas() {
   r.inputs = {cells(cell::ISASEN, kDiscrete, 0), cells(cell::ITHDOT, -0.5, 0.5), cells(cell::IKQ, 0, 3),
               cells(cell::IDELAP, -30, 30)};
   r.outputs = {cells(cell::IDELCS)};
+  r.tolerances = {{"IDELCS", 4, kServoRounding, 0, {}, kOpenInLockstep}};
   return r;
 }
 
@@ -218,7 +226,8 @@ harness::RoutineSpec rolatt() {
               cells(cell::IKPHII, 0, 0.1), cells(cell::IKPHI, 0, 5.5)};
   r.outputs = {cells(cell::IDPHCM), cells(cell::IDZPHI), cells(cell::IDLAAP)};
   r.state = {cells(cell::IPHCOM, -30, 30), cells(cell::IPHCMR, -30, 30), cells(cell::IZPHI, -5, 5)};
-  r.tolerances = {{"IZPHI", 40, kIntegralDrift}, {"IDLAAP", 40, kIntegralDrift}};
+  r.tolerances = {{"IZPHI", 40, kIntegralDrift, 0, {}, kOpenInLockstep},
+                  {"IDLAAP", 40, kIntegralDrift, 0, {}, kOpenInLockstep}};
   return r;
 }
 

@@ -30,6 +30,10 @@ CellRange element(std::string_view name, const Array& array, int index, double l
 constexpr std::string_view kGravityTruncation =
     "the fixed form truncates g sin(theta) at IASDOT's 10000 per g and the filter's correction (1.8 counts on one "
     "frame); IASFLT's drift adds through k_V over a lockstep run: 8.1 counts seen (examples/attitude-hold.toml)";
+// In the closed loop: IASFLT's declared 40 counts (0.4 kt) times k_V = 0.5/s are 0.2 kt/s, 0.01049 g.
+constexpr std::string_view kFilterDriftThroughGain =
+    "the truncations (1.8 counts) and IASFLT's declared drift, 40 counts (0.4 kt), through k_V = 0.5/s: 0.2 kt/s, "
+    "105 counts (14 seen)";
 constexpr std::string_view kCommandTruncation =
     "IASDOT's truncation (2 counts) through the rate gain (<= 0.25 count per count), and the truncated quotients of the three terms: 3 counts seen";
 
@@ -59,9 +63,9 @@ harness::RoutineSpec tass() {
   // IASREF = IZC(18) holds the reference's counts at 100 per kt.
   r.state = {cells(cell::IASFLT, 60, 150), cells(cell::IASPSP, 60, 150), cells(cell::IASREF, 6000, 15000),
              cells(cell::IATINT, -10, 10)};
-  r.tolerances = {{"IASDOT", 10, kGravityTruncation},
+  r.tolerances = {{"IASDOT", 10, kGravityTruncation, 107, kFilterDriftThroughGain},
                   {"IASFLT", 40, kFilterDrift},
-                  {"IATINT", 200, kSwitchedIntegralDrift},
+                  {"IATINT", 200, kSwitchedIntegralDrift, 0, {}, kOpenInLockstep},
                   {"IATRC", 6, kCommandTruncation}};
   return r;
 }

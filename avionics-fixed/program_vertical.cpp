@@ -48,8 +48,8 @@ constexpr std::string_view kRounded = "RND rounds the fixed increment to the cou
 
 // The command and a law's own cells, with the drift tolerance.
 std::vector<harness::Tolerance> drifting(std::initializer_list<std::string_view> cells) {
-  std::vector<harness::Tolerance> t{{"ITHCOM", kDriftLsb, kDrift}};
-  for (std::string_view c : cells) t.push_back({c, kDriftLsb, kDrift});
+  std::vector<harness::Tolerance> t{{"ITHCOM", kDriftLsb, kDrift, 0, {}, kOpenInLockstep}};
+  for (std::string_view c : cells) t.push_back({c, kDriftLsb, kDrift, 0, {}, kOpenInLockstep});
   return t;
 }
 

@@ -13,6 +13,11 @@ namespace sharp::stoland {
 
 inline constexpr double kDiscrete = -1;  // a discrete draws -1 or 0
 
+// harness::Tolerance::open_in_lockstep of the autopilot's integrals and the commands that add them.
+inline constexpr std::string_view kOpenInLockstep =
+    "its loop closes through the aircraft: in lockstep the follower integrates the flying form's residual error "
+    "open loop, without a bound of its own (the independent flights' trajectories judge it)";
+
 // Where a routine's three forms are, for the reports.
 struct Files {
   std::string_view float_source, fixed_source, listing;

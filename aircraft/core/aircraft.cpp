@@ -131,8 +131,8 @@ AirData AircraftModel::air_data(const StateVector& x, const AirMotion& air) cons
   return sharp::aircraft::air_data(atmosphere(-x[2]), air_velocity_body(x, air).norm());
 }
 
-Aircraft::Aircraft(AircraftConfig config, const AircraftState& initial)
-    : model_(std::move(config)), state_(initial) {
+Aircraft::Aircraft(AircraftConfig config, const AircraftState& initial, const AirMotion& air)
+    : model_(std::move(config)), state_(initial), air_(air) {
   if (!state_.body.x.allFinite() || state_.body.x.segment<4>(6).norm() == 0) {
     throw Error("aircraft: initial state is not finite (or its attitude quaternion is zero)");
   }

@@ -125,7 +125,9 @@ class AircraftModel {
 
 class Aircraft {
  public:
-  Aircraft(AircraftConfig config, const AircraftState& initial);
+  // `air`: the air motion the initial state was trimmed in, which its air data see until the first
+  // LOOP2 (the I.C. frames' signals).
+  Aircraft(AircraftConfig config, const AircraftState& initial, const AirMotion& air = {});
 
   // One 50 ms avionics cycle: LOOP3, then LOOP2 twice with this air motion.
   void cycle(const ControlCommands& commands, const AirMotion& air);

@@ -222,19 +222,19 @@ fixed = "fixed"
 )toml",
                           "wind.toml");
   };
-  const Scenario steady = in_wind("in_wind = true\n"), step = in_wind("");
-  CHECK(steady.trim_in_wind);
-  CHECK_FALSE(step.trim_in_wind);  // the default: still air
+  const Scenario steady = in_wind(""), step = in_wind("in_wind = false\n");
+  CHECK(steady.trim_in_wind);  // the default: in the wind
+  CHECK_FALSE(step.trim_in_wind);
   CHECK_FALSE(parse_scenario(write_scenario(step), "again.toml").trim_in_wind);
   CHECK(parse_scenario(write_scenario(steady), "again.toml").trim_in_wind);
   CHECK_THROWS_WITH(in_wind("in_wind = 1\n"), Catch::Contains("wind.toml:10:11: 'in_wind' must be true or false"));
-  // The airspeed's largest departure from the trim's 72 kt (from the second frame: the first's air data
-  // are recorded before the environment's first step).
+  // The airspeed's largest departure from the trim's 72 kt, from the first frame: the I.C. frames'
+  // air data are the trim's, in its air motion.
   const auto departure = [](const Scenario& s) {
     const RunResult r = run(stoland::program(), s);
     const std::size_t v = truth_column("airspeed");
     double worst = 0;
-    for (std::size_t k = 1; k < r.configs[0].frames; ++k)
+    for (std::size_t k = 0; k < r.configs[0].frames; ++k)
       worst = std::max(worst, std::fabs(r.configs[0].trajectory[k * kTrajectory.size() + v] - 72.0));
     return worst;
   };

@@ -64,3 +64,30 @@ TEST_CASE("a malformed navigation error section is refused by its pointer", "[re
   doc["navigation_error"]["configs"][0]["config"] = "nosuch";
   CHECK_THROWS_AS(sharp::report::validate(doc), sharp::Error);
 }
+
+namespace {
+
+json with_switch() {
+  json doc = with_navigation();
+  doc["navigation_error"]["configs"][0]["switches"] = json::array(
+      {{{"time_s", 15.65}, {"from", 1}, {"to", 2}, {"window_s", 20.0}, {"error_before_ft", {120.0, -90.0}},
+        {"settled_ft", {20.0, -5.0}}, {"step_ft", 157.0}, {"moved_ft", 209.0}, {"largest_step_ft", 10.1},
+        {"settled_after_s", 19.9}}});
+  return doc;
+}
+
+}  // namespace
+
+TEST_CASE("a navaid switch-over is drawn with its transient, and no table without one", "[report][navigation error]") {
+  const std::string text = sharp::report::terminal_summary(with_switch());
+  const auto at = text.find("Navaid switch-overs");
+  REQUIRE(at != std::string::npos);
+  CHECK(text.find("1 -> 2", at) != std::string::npos);
+  CHECK(text.find("209", at) != std::string::npos);
+  CHECK(text.find("19.90", at) != std::string::npos);
+  CHECK(sharp::report::html_page(with_switch()).find("Navaid switch-overs") != std::string::npos);
+  CHECK(sharp::report::terminal_summary(with_navigation()).find("Navaid switch-overs") == std::string::npos);
+  json doc = with_switch();
+  doc["navigation_error"]["configs"][0]["switches"][0]["moved_ft"] = "far";
+  CHECK_THROWS_WITH(sharp::report::validate(doc), Catch::Contains("/navigation_error/configs/0/switches/0/moved_ft"));
+}

@@ -86,7 +86,8 @@ TEST_CASE("the MLS straight-in passes in every form, its navigation errors withi
 TEST_CASE("the TACAN-to-MLS switch-over passes in every form, its transient within the documented bounds",
           "[navigation][scenario]") {
   const RunResult r = fly("tacan-to-mls.toml");
-  passes(comparison_document(r));
+  const nlohmann::json doc = comparison_document(r);
+  passes(doc);
   const std::size_t n = r.cells.size(), navaid = column(r, cell::INAVSL.number);
   std::map<std::string, std::size_t> switched;
   for (std::size_t i = 0; i < r.configs.size(); ++i) {
@@ -106,37 +107,29 @@ TEST_CASE("the TACAN-to-MLS switch-over passes in every form, its transient with
     const double t_switch = static_cast<double>(k) * r.frame_s;
     CHECK(t_switch > 8.0);
     CHECK(t_switch < 20.0);
-    // The transient: how far the error moves from its value before the switch over the next 20 s, and
-    // when it last leaves 10 ft of where it settles (its mean over that window's last 5 s).
+    // `sharp compare`'s record of it (docs/reports.md, "Navigation error"): the last change of the
+    // selection, TACAN to MLS at that frame, measured over the 20 s after it.
+    const nlohmann::json& switches = doc["navigation_error"]["configs"][i]["switches"];
+    REQUIRE(!switches.empty());
+    const nlohmann::json& s = switches.back();
+    INFO(s.dump());
+    CHECK(s["time_s"].get<double>() == Approx(t_switch));
+    CHECK(s["from"] == avionics_fixed::kTacan);
+    CHECK(s["to"] == avionics_fixed::kMls);
+    CHECK(s["window_s"].get<double>() == Approx(20.0));
+    // Checked against the error's own history: its distance before the switch from where it settles.
     const Error2 before = horizontal_error(r, c, k - 1);
-    const std::size_t window = 400, tail = 100;
-    REQUIRE(k + window <= c.frames);
-    Error2 settled{0, 0};
-    for (std::size_t j = k + window - tail; j < k + window; ++j) {
-      const Error2 e = horizontal_error(r, c, j);
-      settled.x += e.x / tail, settled.y += e.y / tail;
-    }
-    double size = 0, largest_step = 0, duration = 0;
-    Error2 previous = before;
-    for (std::size_t j = k; j < k + window; ++j) {
-      const Error2 e = horizontal_error(r, c, j);
-      size = std::max(size, std::hypot(e.x - before.x, e.y - before.y));
-      largest_step = std::max(largest_step, std::hypot(e.x - previous.x, e.y - previous.y));
-      if (std::hypot(e.x - settled.x, e.y - settled.y) > 10.0) duration = static_cast<double>(j - k + 1) * r.frame_s;
-      previous = e;
-    }
-    INFO(fmt::format("switch at {:.2f} s; error before ({:.1f}, {:.1f}) ft, settled ({:.1f}, {:.1f}) ft; moved by "
-                     "up to {:.1f} ft, largest step a frame {:.2f} ft, settled within 10 ft after {:.2f} s",
-                     t_switch, before.x, before.y, settled.x, settled.y, size, largest_step, duration));
+    CHECK(s["error_before_ft"][0].get<double>() == Approx(before.x));
+    CHECK(s["error_before_ft"][1].get<double>() == Approx(before.y));
     // docs/navigation.md's figures: the estimate moves from the TACAN's error to the MLS's, overshooting
     // as the filter's step response may (at most its position peak gain, 1.47, times the step) plus the
     // MLS noise, the hold and the fade keep each frame's step small
     // (a fifth of the step between the fixes' errors taken at once), and it settles onto the MLS
     // within the fade's 5 s and the 0.25 rad/s pole's settling.
-    const double step_between = std::hypot(before.x - settled.x, before.y - settled.y);
-    CHECK(size < stoland::peak_gains(0.25, 800).position * step_between + 30.0);
-    CHECK(largest_step < 0.2 * step_between);
-    CHECK(duration < 25.0);
+    const double step_between = s["step_ft"].get<double>();
+    CHECK(s["moved_ft"].get<double>() < stoland::peak_gains(0.25, 800).position * step_between + 30.0);
+    CHECK(s["largest_step_ft"].get<double>() < 0.2 * step_between);
+    CHECK(s["settled_after_s"].get<double>() < 25.0);
   }
   // The fixed form and the listing fly the same aircraft to the bit: the same switch frame.
   CHECK(switched.at("fixed") == switched.at("1819"));

@@ -29,6 +29,7 @@ class Converter {
     s.ic_frames = 0;
     s.configs = {harness::Configuration::uniform(harness::Form::fixed)};  // the 360's NEWFI program
     s.trim.max_iterations = kDefaultTrimCycles;
+    s.trim_in_wind = false;  // TRIM solves in still air; a WIND card's wind meets the aircraft at operate
   }
 
   Conversion run() {

@@ -6,6 +6,7 @@
 #include <map>
 #include <tuple>
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "common/common_block.hpp"
@@ -74,6 +75,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
   const std::size_t n = r.cells.size();
   const common::CommonBlock& block = *r.program->block;
   const Tolerances& tol = r.scenario->tolerances;
+  const bool lockstep = !r.lockstep.empty() || r.scenario->mode == CompareMode::lockstep;
   json out = json::array();
   for (std::size_t i = 0; i < n; ++i) {
     const common::CellSpec* spec = block.covering(r.cells[i]);
@@ -96,7 +98,10 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
     }
     const Exception* why = d.first_beyond ? explaining(r, a, *d.first_beyond, r.cells[i]) : nullptr;
-    const bool pass = !d.first_beyond || why;
+    const std::string_view open =
+        d.first_beyond && !why && lockstep && !exact && named == tol.cells.end() && declared ? declared->open_in_lockstep
+                                                                                              : std::string_view{};
+    const bool pass = !d.first_beyond || why || !open.empty();
     if (!pass)
       failures.push_back(fmt::format("{} differs between {} and {} by {:.6g} {} ({:.3g} LSB) at {:.2f} s",
                                      r.cell_names[i], a.name, b.name, d.max_abs, spec ? spec->unit : "",
@@ -117,7 +122,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"tolerance_lsb", tol_lsb},
                    {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
                    {"pass", pass},
-                   {"exception", why ? json(std::string(why->why)) : json(nullptr)}});
+                   {"exception", why ? json(std::string(why->why)) : open.empty() ? json(nullptr) : json(std::string(open))}});
   }
   return out;
 }
@@ -331,6 +336,63 @@ json axis_error(const RunResult& r, const ConfigRun& c, const NavigationAxis& ax
           {"time_of_max_s", stat(static_cast<double>(max_frame) * r.frame_s)}};
 }
 
+// A change of the selected navaid (INAVSL) at frame k and the horizontal estimate's transient after
+// it, over the 20 s that follow (or up to the next change or the end): how far the error (estimate
+// minus truth) moves from its value before the switch, its largest move in one frame, and when it
+// last leaves 10 ft of where it settles (its mean over the window's last 5 s).
+struct Horizontal {
+  std::size_t x, y;  // the IXNAV and IYNAV columns
+};
+constexpr std::size_t kSwitchWindowFrames = 400, kSettledFrames = 100;
+constexpr double kSettledFt = 10.0;
+
+json switch_over(const RunResult& r, const ConfigRun& c, Horizontal cells, std::size_t navaid, std::size_t k,
+                 std::size_t end) {
+  const std::size_t n = r.cells.size();
+  const std::size_t tx = trajectory_column("x"), ty = trajectory_column("y");
+  const auto error = [&](std::size_t j) {
+    return Eigen::Vector2d{c.at(j, cells.x, n) - c.trajectory[j * kTrajectory.size() + tx],
+                           c.at(j, cells.y, n) - c.trajectory[j * kTrajectory.size() + ty]};
+  };
+  const Eigen::Vector2d before = error(k - 1);
+  const std::size_t tail = std::min(kSettledFrames, end - k);
+  Eigen::Vector2d settled = Eigen::Vector2d::Zero();
+  for (std::size_t j = end - tail; j < end; ++j) settled += error(j) / static_cast<double>(tail);
+  double moved = 0, largest_step = 0, settled_after = 0;
+  Eigen::Vector2d previous = before;
+  for (std::size_t j = k; j < end; ++j) {
+    const Eigen::Vector2d e = error(j);
+    moved = std::max(moved, (e - before).norm());
+    largest_step = std::max(largest_step, (e - previous).norm());
+    if ((e - settled).norm() > kSettledFt) settled_after = static_cast<double>(j - k + 1) * r.frame_s;
+    previous = e;
+  }
+  return {{"time_s", static_cast<double>(k) * r.frame_s},
+          {"from", c.at(k - 1, navaid, n)},
+          {"to", c.at(k, navaid, n)},
+          {"window_s", static_cast<double>(end - k) * r.frame_s},
+          {"error_before_ft", json::array({before.x(), before.y()})},
+          {"settled_ft", json::array({settled.x(), settled.y()})},
+          {"step_ft", (before - settled).norm()},
+          {"moved_ft", moved},
+          {"largest_step_ft", largest_step},
+          {"settled_after_s", settled_after}};
+}
+
+// Every change of the selected navaid after the first frame, in one configuration's flight.
+json switch_overs(const RunResult& r, const ConfigRun& c, Horizontal cells, std::size_t navaid) {
+  const std::size_t n = r.cells.size();
+  std::vector<std::size_t> changes;
+  for (std::size_t k = 1; k < c.frames; ++k)
+    if (c.at(k, navaid, n) != c.at(k - 1, navaid, n)) changes.push_back(k);
+  json out = json::array();
+  for (std::size_t i = 0; i < changes.size(); ++i) {
+    const std::size_t next = i + 1 < changes.size() ? changes[i + 1] : c.frames;
+    out.push_back(switch_over(r, c, cells, navaid, changes[i], std::min(next, changes[i] + kSwitchWindowFrames)));
+  }
+  return out;
+}
+
 // Null when the program has no navigation estimate (no routine declares IXNAV IYNAV IHNAV).
 json navigation_error(const RunResult& r) {
   std::array<std::size_t, kNavigationAxes.size()> columns{};
@@ -341,12 +403,16 @@ json navigation_error(const RunResult& r) {
   }
   const double from_s = r.scenario->compare.navigation_from_s;
   const auto first = static_cast<std::size_t>(std::ceil(from_s / r.frame_s - 1e-9));
+  const auto navaid = column_of(r.cell_names, "INAVSL");
   json configs = json::array();
   for (const ConfigRun& c : r.configs) {
     json axes = json::array();
     for (std::size_t i = 0; i < kNavigationAxes.size(); ++i)
       axes.push_back(axis_error(r, c, kNavigationAxes[i], columns[i], first));
-    configs.push_back({{"config", c.name}, {"frames", c.frames > first ? c.frames - first : 0}, {"axes", axes}});
+    configs.push_back({{"config", c.name},
+                       {"frames", c.frames > first ? c.frames - first : 0},
+                       {"axes", axes},
+                       {"switches", navaid ? switch_overs(r, c, {columns[0], columns[1]}, *navaid) : json::array()}});
   }
   return {{"from_s", from_s}, {"configs", configs}};
 }

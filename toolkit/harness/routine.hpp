@@ -82,6 +82,11 @@ struct Tolerance {
   // which the two forms compute each in their own way: its bound there, when it is larger than `lsb`.
   double loop_lsb = 0;
   std::string_view loop_why = {};
+  // A state whose loop closes through the aircraft (the integral of an error the aircraft's response
+  // removes, and the commands that add it): in lockstep the follower's copy integrates the flyer's
+  // residual error open loop and has no bound of its own. Non-empty: why; `sharp compare` then
+  // explains its lockstep divergence with it, and the independent flights' trajectories judge it.
+  std::string_view open_in_lockstep = {};
 };
 
 struct RoutineSpec {

@@ -68,7 +68,7 @@ struct Station {
 class Flight {
  public:
   Flight(const aircraft::AircraftConfig& config, const aircraft::TrimResult& trim, const Scenario& scenario)
-      : aircraft_(config, trim.state),
+      : aircraft_(config, trim.state, trim.air),
         environment_(environment_config(scenario)),
         base_(aircraft::holding_commands(trim.state.controls)) {}
 

@@ -572,7 +572,7 @@ std::string write_scenario(const Scenario& s) {
                      s.ic_frames, s.seed, toml_string(mode_name(s.mode)), toml_string(s.tracing == Tracing::off ? "off" : "record"));
   if (!s.flying.empty()) out += fmt::format("flying = {}\n", toml_string(s.flying));
   write_trim(out, s.trim);
-  if (s.trim_in_wind) out += "in_wind = true\n";
+  if (!s.trim_in_wind) out += "in_wind = false\n";
   out += "\n[environment]\n";
   static constexpr std::array<std::string_view, 3> kSeverity{"light", "moderate", "severe"};
   out += fmt::format("turbulence = {}\nwind_kt = {}\n",

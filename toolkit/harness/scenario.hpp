@@ -84,9 +84,9 @@ struct Scenario {
   Tracing tracing = Tracing::record;
   aircraft::TrimRequest trim;
   // Trim in the mean wind at the initial height (docs/scenarios.md): the aircraft starts in steady
-  // flight through the moving air; false (the default so far) trims in still air and meets the wind
-  // on the first frame.
-  bool trim_in_wind = false;
+  // flight through the moving air; false trims in still air and meets the wind on the first frame
+  // (a deck's TRIM).
+  bool trim_in_wind = true;
   EnvironmentChoice environment;
   InterfaceConfig interface;
   std::vector<CellValue> cells;  // UDAT: set before the I.C. frames

@@ -382,11 +382,20 @@ NavigationAxisError read_navigation_axis(const Field& f) {
   return a;
 }
 
+NavaidSwitch read_navaid_switch(const Field& f) {
+  return {f["time_s"].number(),  f["from"].number(),          f["to"].number(),
+          f["window_s"].number(), f["step_ft"].number(),      f["moved_ft"].number(),
+          f["largest_step_ft"].number(), f["settled_after_s"].number()};
+}
+
 NavigationError read_navigation(const Field& f, const ConfigNames& names) {
   NavigationError n;
   n.from_s = f["from_s"].number();
   n.configs = f["configs"].array([&](const Field& c) {
-    return ConfigNavigationError{names.read(c["config"]), c["frames"].count(), c["axes"].array(read_navigation_axis)};
+    ConfigNavigationError e{names.read(c["config"]), c["frames"].count(), c["axes"].array(read_navigation_axis), {}};
+    if (const auto switches = c.optional_member("switches"))  // optional member: older documents
+      e.switches = switches->array(read_navaid_switch);
+    return e;
   });
   return n;
 }

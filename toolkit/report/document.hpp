@@ -166,10 +166,23 @@ struct NavigationAxisError {
   std::optional<double> time_of_max_s;
 };
 
+// A change of the selected navaid (INAVSL) and the horizontal estimate's transient after it
+// (docs/reports.md, "Navigation error").
+struct NavaidSwitch {
+  double time_s = 0;
+  double from = 0, to = 0;  // INAVSL before and after
+  double window_s = 0;      // measured over
+  double step_ft = 0;       // from the error before to the settled error
+  double moved_ft = 0;      // the error's largest distance from its value before
+  double largest_step_ft = 0;  // in one frame
+  double settled_after_s = 0;  // the last time it was beyond 10 ft of the settled error
+};
+
 struct ConfigNavigationError {
   std::string config;
   std::int64_t frames = 0;  // measured
   std::vector<NavigationAxisError> axes;
+  std::vector<NavaidSwitch> switches;
 };
 
 struct NavigationError {

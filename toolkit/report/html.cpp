@@ -146,9 +146,12 @@ std::string trajectory_divergence(const Document& d) {
 
 std::string navigation_error(const Document& d) {
   if (!d.navigation) return none("The program has no navigation estimate (IXNAV IYNAV IHNAV).");
-  return fmt::format("<p>Estimate minus truth from {} s of the operate run.</p>\n",
-                     Clock(d.scenario.frame_s)(d.navigation->from_s)) +
-         html_table(navigation_error_table(d, *d.navigation));
+  std::string out = fmt::format("<p>Estimate minus truth from {} s of the operate run.</p>\n",
+                                Clock(d.scenario.frame_s)(d.navigation->from_s)) +
+                    html_table(navigation_error_table(d, *d.navigation));
+  if (const auto switches = navaid_switch_table(d, *d.navigation))
+    out += "<p>Navaid switch-overs (INAVSL): the horizontal estimate's transient.</p>\n" + html_table(*switches);
+  return out;
 }
 
 std::string overflows(const Document& d) {

@@ -206,6 +206,22 @@ Table navigation_error_table(const Document& d, const NavigationError& n) {
   return t;
 }
 
+std::optional<Table> navaid_switch_table(const Document& d, const NavigationError& n) {
+  const Clock clock(d.scenario.frame_s);
+  Table t({{"config"}, {"t (s)", true}, {"INAVSL"}, {"window (s)", true}, {"step (ft)", true}, {"moved (ft)", true},
+           {"largest step a frame (ft)", true}, {"within 10 ft after (s)", true}});
+  bool any = false;
+  for (const auto& c : n.configs)
+    for (const auto& s : c.switches) {
+      any = true;
+      t.add({c.config, clock(s.time_s), fmt::format("{:g} -> {:g}", s.from, s.to), clock(s.window_s),
+             significant(s.step_ft), significant(s.moved_ft), significant(s.largest_step_ft),
+             clock(s.settled_after_s)});
+    }
+  if (!any) return std::nullopt;
+  return t;
+}
+
 std::vector<OverflowGroup> overflow_groups(const Document& d) {
   using Key = std::tuple<std::string, std::string, std::optional<std::string>, std::optional<std::string>>;
   std::vector<std::pair<Key, OverflowGroup>> groups;

@@ -2,6 +2,7 @@
 // The content of the report's sections, decided once: which rows, in which order, with which
 // figures. The terminal summary and the HTML page draw the same tables.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +41,8 @@ Table trajectory_divergence_table(const Document& d);
 
 // Navigation error (estimate minus truth): one row per configuration and axis, in document order.
 Table navigation_error_table(const Document& d, const NavigationError& n);
+// The navaid switch-overs and their transients; none when the selection never changed.
+std::optional<Table> navaid_switch_table(const Document& d, const NavigationError& n);
 
 // Overflows grouped by configuration, source, routine and cell: unexplained first, then by count.
 struct OverflowGroup {

@@ -59,9 +59,12 @@ std::string trajectory_divergence(const Document& d) {
 
 std::string navigation_error(const Document& d) {
   if (!d.navigation) return "";  // the program has no navigation estimate
-  return heading(fmt::format("Navigation error (estimate - truth), from {} s",
-                             Clock(d.scenario.frame_s)(d.navigation->from_s))) +
-         render_text(navigation_error_table(d, *d.navigation), indent);
+  std::string out = heading(fmt::format("Navigation error (estimate - truth), from {} s",
+                                        Clock(d.scenario.frame_s)(d.navigation->from_s))) +
+                    render_text(navigation_error_table(d, *d.navigation), indent);
+  if (const auto switches = navaid_switch_table(d, *d.navigation))
+    out += heading("Navaid switch-overs: the horizontal estimate's transient") + render_text(*switches, indent);
+  return out;
 }
 
 std::string overflows(const Document& d) {
