@@ -9,8 +9,9 @@
 // it becomes the arm word of its axis, IPARM (6, 7, 8, 10, 14), IRARM (9, 11) or IATARM (3, 4). The
 // buttons are read in increasing order, so of two presses on one axis in a frame the higher mode
 // wins (section 4.3 (6): with 1307 and 1309 both set the deck flies FPA hold). A press of the
-// go-around button IDS214 arms the go-around (IGAARM -1). The presses of the guidance modes (1, 2,
-// 5, 12, 13, 15) stay in their ID cells for the issues that engage them; the MLS button (14) arms the
+// go-around button IDS214 arms the go-around (IGAARM -1). FULL AUTO (ID(2), mode 1) is read first and
+// arms 1 on the three axes (docs/ap4d.md). The presses of the guidance modes (2, 5, 12, 13, 15) stay
+// in their ID cells for the issues that engage them; the MLS button (14) arms the
 // glide slope (docs/approach.md).
 //
 // APEXEC, arm and engage. With the panel on and the autopilot engaged (IAPEN), an armed go-around
@@ -18,12 +19,15 @@
 // replaces the engaged one (a new vertical request also ends the go-around, and the lateral word
 // leaves 16 for heading hold); altitude select reverts to altitude hold when ALTSEL has captured
 // (IALCAP); the glide slope (14) becomes the flare (17) when PAMLS has reached the flare height
-// (IEXFLR), and is turned off (0) when PAMLS refused it below 600 ft (IGSOFF). Otherwise the mode
+// (IEXFLR), and is turned off (0) when PAMLS refused it below 600 ft (IGSOFF); the MLS button's pitch
+// arm (14) also arms the lateral MLS mode (ILCARM), RMLS's capture (ILCPFG) engages IRMODE 14, the
+// go-around or a lateral press clears both (lateral_mls_mode, docs/approach.md). Otherwise the mode
 // words are 0 and the arms wait. The autothrottle (statement 440), off in the flare (the throttle held),
 // needs the autothrottle switch IDS08 as well: an armed speed mode engages; with none, the
 // autothrottle keeps IATENG (so a deck's IATENG = 3 sticks) and flies IAS hold (3) where IATENG is 0
 // or the go-around is over.
 
+#include "avionics-fixed/ap4d.hpp"
 #include "avionics-fixed/conventions.hpp"
 #include "avionics-fixed/engage.hpp"
 #include "avionics-fixed/stl.hpp"
@@ -40,6 +44,9 @@ namespace mode {
 inline constexpr std::int64_t kIasHold = 3, kIasSelect = 4, kAltitudeHold = 6, kAltitudeSelect = 7, kFpaHold = 8,
                               kHeadingHold = 9, kFpaSelect = 10, kHeadingSelect = 11, kGlideslope = 14,
                               kGoAround = 16, kFlare = 17;
+// IRMODE 14: the lateral MLS mode (RMLS), armed by the MLS button beside the glide slope and engaged
+// on its capture (docs/approach.md, "Lateral approach").
+inline constexpr std::int64_t kLateralMls = 14;
 }  // namespace mode
 
 // A press of the button of mode Mode, ID(Mode+1), is taken: the mode is armed and the button cleared.
@@ -82,6 +89,7 @@ void modeil(fixed::CellBlock stl) {
   auto IPARM = fixed::bind<P>(cell::IPARM, stl);
   auto IRARM = fixed::bind<P>(cell::IRARM, stl);
   auto IATARM = fixed::bind<P>(cell::IATARM, stl);
+  fourd::take_press<P>(stl);  // FULL AUTO, ID(2): MODE 1 ON THE THREE AXES (DOCS/AP4D.MD)
   take_press<mode::kIasHold>(ID, IATARM);
   take_press<mode::kIasSelect>(ID, IATARM);
   take_press<mode::kAltitudeHold>(ID, IPARM);
@@ -121,13 +129,34 @@ void autothrottle_mode(fixed::CellBlock stl) {
     IATENG = 0_c;  // THE FLARE: THE THROTTLE HELD, THE SPEED BLEEDS (GNC-NOTES C10)
     return;
   }
-  auto IATARM = fixed::bind<P>(cell::IATARM, stl);
-  if (IATARM != 0_c) {
-    IATENG = IATARM;
-    IATARM = 0_c;
-    return;
-  }
+  if (fourd::speed_engage<P>(stl)) return;  // THE ARMED SPEED MODE; FULL AUTO'S WAITS FOR 4D (DOCS/AP4D.MD)
   if (IATENG == 0_c || IATENG == go_around) IATENG = Number::template from_counts<mode::kIasHold>();
+}
+
+// The lateral MLS mode's arm and engage (docs/approach.md, "Lateral approach"; the listing's APLOC in
+// locapp.s, bank 5): the go-around and a lateral press clear it, the MLS button's pitch arm (14) arms
+// it beside the glide slope, and RMLS's capture (ILCPFG) engages IRMODE 14.
+template <fixed::policy P>
+void lateral_mls_mode(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  auto ILCARM = fixed::bind<P>(cell::ILCARM, stl);
+  auto ILCPFG = fixed::bind<P>(cell::ILCPFG, stl);
+  auto IRMODE = fixed::bind<P>(cell::IRMODE, stl);
+  using Number = fixed::value_t<decltype(IRMODE)>;
+  const bool go_around = IRMODE == Number::template from_counts<mode::kGoAround>();
+  // Full auto's roll arm keeps it: the 4D lateral mode flies until RMLS captures.
+  const auto IRARM = fixed::bind<P>(cell::IRARM, stl);
+  const bool lateral_press = IRARM != 0_c && !fourd::is_mode<P, fourd::kFullAuto>(IRARM.read());
+  if (go_around || lateral_press) {
+    ILCARM = 0_c;
+    ILCPFG = 0_c;
+  }
+  if (fixed::bind<P>(cell::IPARM, stl).read() == Number::template from_counts<mode::kGlideslope>()) {
+    ILCARM = set_discrete<fixed::value_t<decltype(ILCARM)>>();
+    ILCPFG = 0_c;
+  }
+  if (ILCPFG != 0_c) IRMODE = Number::template from_counts<mode::kLateralMls>();
 }
 
 template <fixed::policy P>
@@ -152,7 +181,6 @@ void apexec(fixed::CellBlock stl) {
     return;
   }
   auto IPARM = fixed::bind<P>(cell::IPARM, stl);
-  auto IRARM = fixed::bind<P>(cell::IRARM, stl);
   const auto go_around = Number::template from_counts<mode::kGoAround>();
   // GO-AROUND: OVERRIDES THE VERTICAL AND LATERAL MODES
   if (IGAARM != 0_c) {
@@ -161,13 +189,10 @@ void apexec(fixed::CellBlock stl) {
     IPARM = 0_c;
     IGAARM = 0_c;
   }
+  lateral_mls_mode<P>(stl);  // THE LATERAL MLS MODE: ARMED BY THE MLS BUTTON, ENGAGED ON CAPTURE (APLOC)
   // PITCH ENGAGE: A NEW VERTICAL MODE STARTS UNCAPTURED
   auto IALCAP = fixed::bind<P>(cell::IALCAP, stl);
-  if (IPARM != 0_c) {
-    IPMODE = IPARM;
-    IPARM = 0_c;
-    IALCAP = 0_c;
-  }
+  fourd::pitch_engage<P, mode::kGlideslope>(stl);  // FULL AUTO WAITS FOR THE GUIDANCE (DOCS/AP4D.MD)
   // REVERSION: ALTITUDE SELECT CAPTURED IS ALTITUDE HOLD
   if (IPMODE == Number::template from_counts<mode::kAltitudeSelect>() && IALCAP != 0_c)
     IPMODE = Number::template from_counts<mode::kAltitudeHold>();
@@ -179,10 +204,7 @@ void apexec(fixed::CellBlock stl) {
       IPMODE = 0_c;
   }
   // ROLL ENGAGE
-  if (IRARM != 0_c) {
-    IRMODE = IRARM;
-    IRARM = 0_c;
-  }
+  fourd::roll_engage<P>(stl);  // FULL AUTO WAITS FOR THE GUIDANCE (DOCS/AP4D.MD)
   // THE GO-AROUND OVER: HEADING HOLD
   if (IRMODE == go_around && IPMODE != go_around) IRMODE = Number::template from_counts<mode::kHeadingHold>();
   autothrottle_mode<P>(stl);

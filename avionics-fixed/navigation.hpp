@@ -25,8 +25,8 @@
 // counts of 16 ft (within SQRT's domain to 86 nmi), XTCN = XTAC + TCHOR COS BETA,
 // YTCN = YTAC + TCHOR SIN BETA.
 //
-// VLDNAV: MLSTRY (MLSOK = AZ and DME valid; MLSTM counts the frames since, to MLSDL), TACTRY
-// (TACOK = neither IDS12 nor IDS13), then NAVSL = 2 (MLS) once MLSTM has reached MLSDL, else 1 with
+// VLDNAV: calls MLSTRY (MLSOK = AZ and DME valid; MLSTM counts the frames since, to MLSDL) and TACTRY
+// (TACOK = neither IDS12 nor IDS13), routines of their own, then NAVSL = 2 (MLS) once MLSTM has reached MLSDL, else 1 with
 // TACOK, else 4 (VOR/DME) with VORTRY's VOROK (vor.hpp), else 0 with the dead-reckoning flag DRFLG.
 
 #include <cstdint>
@@ -45,6 +45,8 @@ inline constexpr fixed::Routine kSblgsn{"SBLGSN"};
 inline constexpr fixed::Routine kSblgsnHistorical{"SBLGSN (historical scaling)"};
 inline constexpr fixed::Routine kVldnav{"VLDNAV"};
 inline constexpr fixed::Routine kTacanRoutine{"TACAN"};
+inline constexpr fixed::Routine kMlstry{"MLSTRY"};  // navrest: MLSTRY and TACTRY, routines VLDNAV calls
+inline constexpr fixed::Routine kTactry{"TACTRY"};
 
 // The selected navaid, INAVSL.
 inline constexpr int kDeadReckoning = 0;
@@ -336,31 +338,48 @@ void tacan(fixed::CellBlock stl) {
                                cell::ITCCOS, cell::ITCHOR, cell::IXTCN, cell::IYTCN});
 }
 
+// MLSTRY: MLSOK = AZ and DME valid; MLSTM counts the frames since, to MLSDL, and restarts without them.
+template <fixed::policy P>
+void mlstry(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kMlstry};
+  auto IMLSOK = fixed::bind<P>(cell::IMLSOK, stl);
+  auto IMLSTM = fixed::bind<P>(cell::IMLSTM, stl);
+  using Frames = fixed::value_t<decltype(IMLSTM)>;
+  if (detail::mls_usable<P>(stl)) {
+    IMLSOK = set_discrete<fixed::value_t<decltype(IMLSOK)>>();
+    if (IMLSTM.read() < fixed::bind<P>(cell::IMLSDL, stl).read()) IMLSTM = IMLSTM.read() + Frames::template from_counts<1>();
+  } else {
+    IMLSOK = 0_c;
+    IMLSTM = 0_c;
+  }
+}
+
+// TACTRY: TACOK = neither IDS12 nor IDS13.
+template <fixed::policy P>
+void tactry(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kTactry};
+  auto ITACOK = fixed::bind<P>(cell::ITACOK, stl);
+  if (fixed::bind<P>(cell::IDS12, stl) == 0_c && fixed::bind<P>(cell::IDS13, stl) == 0_c)
+    ITACOK = set_discrete<fixed::value_t<decltype(ITACOK)>>();
+  else
+    ITACOK = 0_c;
+}
+
 template <fixed::policy P>
 void vldnav(fixed::CellBlock stl) {
   using namespace fixed::literals;
   namespace cell = sharp::stl;
   const fixed::RoutineScope<P> routine{kVldnav};
-  // MLSTRY
-  auto IMLSOK = fixed::bind<P>(cell::IMLSOK, stl);
-  auto IMLSTM = fixed::bind<P>(cell::IMLSTM, stl);
-  using Frames = fixed::value_t<decltype(IMLSTM)>;
+  mlstry<P>(stl);
+  tactry<P>(stl);
+  const bool mls = !(fixed::bind<P>(cell::IMLSOK, stl) == 0_c);
+  const bool tacan = !(fixed::bind<P>(cell::ITACOK, stl) == 0_c);
   const auto delay = fixed::bind<P>(cell::IMLSDL, stl).read();
-  const bool mls = detail::mls_usable<P>(stl);
-  if (mls) {
-    IMLSOK = set_discrete<fixed::value_t<decltype(IMLSOK)>>();
-    if (IMLSTM.read() < delay) IMLSTM = IMLSTM.read() + Frames::template from_counts<1>();
-  } else {
-    IMLSOK = 0_c;
-    IMLSTM = 0_c;
-  }
-  // TACTRY
-  auto ITACOK = fixed::bind<P>(cell::ITACOK, stl);
-  const bool tacan = fixed::bind<P>(cell::IDS12, stl) == 0_c && fixed::bind<P>(cell::IDS13, stl) == 0_c;
-  if (tacan)
-    ITACOK = set_discrete<fixed::value_t<decltype(ITACOK)>>();
-  else
-    ITACOK = 0_c;
+  const auto IMLSTM = fixed::bind<P>(cell::IMLSTM, stl);
   // THE BEST NAVAID
   auto INAVSL = fixed::bind<P>(cell::INAVSL, stl);
   auto IDRFLG = fixed::bind<P>(cell::IDRFLG, stl);
@@ -386,5 +405,7 @@ SHARP_NEWFI_EXTERN(sblgsn);
 SHARP_NEWFI_EXTERN(sblgsn_historical);
 SHARP_NEWFI_EXTERN(vldnav);
 SHARP_NEWFI_EXTERN(tacan);
+SHARP_NEWFI_EXTERN(mlstry);
+SHARP_NEWFI_EXTERN(tactry);
 
 }  // namespace sharp::avionics_fixed

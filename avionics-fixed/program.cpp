@@ -16,7 +16,10 @@
 #include "avionics-fixed/latint.hpp"
 #include "avionics-fixed/limit.hpp"
 #include "avionics-fixed/pitch.hpp"
+#include "avionics-fixed/program_ap4d.hpp"
 #include "avionics-fixed/program_approach.hpp"
+#include "avionics-fixed/program_guidance.hpp"
+#include "avionics-fixed/program_locapp.hpp"
 #include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
@@ -276,10 +279,13 @@ harness::Program build() {
                 pitatt(), rolatt(), pitsas(), rysas(),  limit(),  latint()};
   p.frame = {"INPUT", "CLOCK", "INTEGG", "INTEGN", "INTEGC", "ENGAGE"};
   append(p.frame, p.routines, navigation_area());
+  append(p.frame, p.routines, guidance_area());
   append(p.frame, p.routines, modes_area());
   append(p.frame, p.routines, vertical_area());
   append(p.frame, p.routines, approach_area());
+  append(p.frame, p.routines, ap4d_area());
   append(p.frame, p.routines, lateral_area());
+  append(p.frame, p.routines, locapp_area());
   for (std::string_view name : {"PITATT", "ROLATT", "PITSAS", "RYSAS"}) p.frame.push_back(name);
   append(p.frame, p.routines, speed_area());
   place(p.frame, p.routines, user_routines());
@@ -344,7 +350,7 @@ harness::RoutineSpec spec(std::string_view name, std::string_view description,
 
 std::vector<std::pair<int, double>> block_data() {
   std::vector<std::pair<int, double>> all = attitude_block_data();
-  for (Area (*area)() : {&navigation_area, &modes_area, &vertical_area, &approach_area, &lateral_area, &speed_area}) {
+  for (Area (*area)() : {&navigation_area, &guidance_area, &modes_area, &vertical_area, &approach_area, &ap4d_area, &lateral_area, &locapp_area, &speed_area}) {
     const std::vector<std::pair<int, double>> gains = area().block_data;
     all.insert(all.end(), gains.begin(), gains.end());
   }

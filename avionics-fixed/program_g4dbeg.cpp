@@ -16,8 +16,8 @@ namespace fx = sharp::avionics_fixed;
 namespace fl = sharp::avionics_float;
 using harness::cells;
 
-// No listing yet (docs/guidance.md "G4DBEG"): not in program(), whose routines all have one.
-constexpr Files kG4dbeg{"avionics-float/g4dbeg.cpp", "avionics-fixed/g4dbeg.hpp", ""};
+// In the guidance area after WPINTZ (program_guidance.cpp); STLEXC calls the listing through G4DBP.
+constexpr Files kG4dbeg{"avionics-float/g4dbeg.cpp", "avionics-fixed/g4dbeg.hpp", "avionics-1819/g4dbeg.s"};
 
 // Float against fixed, measured by tests/routines/g4dbeg.cpp on 3000 random states about the shipped
 // trajectory (the fixed WPINTZ's words for both forms: the trajectory's own differences are
@@ -38,6 +38,14 @@ constexpr std::string_view kReferenceSpeed = "the fraction at 2**15 times the sp
 constexpr std::string_view kSpeed =
     "IG4DS's 8 ft times K_s (0.99 counts per ft) and the gain's product truncated: 5.6 counts seen";
 constexpr std::string_view kTime = "IG4DS's error over V_ref and the quotient truncated: 1.49 counts seen";
+// In the closed loop the two forms' navigation estimates differ within COMFIL's derived bounds
+// (program_navfilter.cpp: IXNAV and IYNAV 12 counts of 4 ft, IHNAV 59 counts of 0.25 ft), which the
+// errors carry one for one.
+constexpr std::string_view kHorizontalLoop =
+    "the navigation position's closed-loop bound (IXNAV, IYNAV: 12 counts of 4 ft, 48 ft) added to one call's";
+constexpr std::string_view kHeightLoop =
+    "the navigation height's closed-loop bound (IHNAV: 59 counts of 0.25 ft) added to one call's";
+constexpr std::string_view kSpeedLoop = "the along-track error's closed-loop bound (60 ft) times K_s (0.99 counts per ft)";
 
 }  // namespace
 
@@ -60,10 +68,18 @@ harness::RoutineSpec g4dbeg_routine() {
                cells(cell::IG4DT),  cells(cell::IG4ETA), cells(cell::IG4ETL)};
   r.state = {cells(cell::IG4WP, 0, 0), cells(cell::IG4ARC, 0, 0), cells(cell::IG4SPH), cells(cell::IG4VR),
              cells(cell::IG4TIM),      cells(cell::IG4CNT, 0, 0)};
-  r.tolerances = {{"IG4EY", 3, kCross},     {"IG4SAC", 4, kStation},  {"IG4EH", 4, kHeight},
-                  {"IG4PSR", 4, kCourse},   {"IG4PHR", 4, kBank},     {"IG4SPH", 12, kPhantom},
-                  {"IG4SRF", 12, kPhantom}, {"IG4DS", 12, kAlong},    {"IG4VR", 2, kReferenceSpeed},
-                  {"IG4VC", 9, kSpeed},     {"IG4DT", 3, kTime},      {"IG4ETA", 3, kTime},
+  r.tolerances = {{"IG4EY", 3, kCross, 51, kHorizontalLoop},
+                  {"IG4SAC", 4, kStation, 52, kHorizontalLoop},
+                  {"IG4EH", 4, kHeight, 63, kHeightLoop},
+                  {"IG4PSR", 4, kCourse},
+                  {"IG4PHR", 4, kBank},
+                  {"IG4SPH", 12, kPhantom},
+                  {"IG4SRF", 12, kPhantom},
+                  {"IG4DS", 12, kAlong, 60, kHorizontalLoop},
+                  {"IG4VR", 2, kReferenceSpeed},
+                  {"IG4VC", 9, kSpeed, 68, kSpeedLoop},
+                  {"IG4DT", 3, kTime},
+                  {"IG4ETA", 3, kTime},
                   {"IG4ETL", 3, kTime}};
   return r;
 }

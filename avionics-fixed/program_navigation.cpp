@@ -10,6 +10,7 @@
 #include "aircraft/environment/airfield.hpp"
 #include "avionics-fixed/navigation.hpp"
 #include "avionics-fixed/program_ils.hpp"
+#include "avionics-fixed/program_navcom.hpp"
 #include "avionics-fixed/program_navfilter.hpp"
 #include "avionics-fixed/program_vor.hpp"
 #include "avionics-fixed/program_wind.hpp"
@@ -112,6 +113,26 @@ harness::RoutineSpec vldnav() {
   return r;
 }
 
+// navrest: MLSTRY and TACTRY, the validity VLDNAV calls (docs/navigation.md "The rest of NAVCOM").
+harness::RoutineSpec mlstry() {
+  harness::RoutineSpec r = spec("MLSTRY",
+                                "MLS validity: IMLSOK with the azimuth and DME valid, IMLSTM counting its frames to "
+                                "IMLSDL",
+                                &fl::mlstry, SHARP_FIXED_FORM(fx::mlstry), kNavigation);
+  r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IDMVAL, kDiscrete, 0), cells(cell::IMLSDL, 0, 60)};
+  r.outputs = {cells(cell::IMLSOK)};
+  r.state = {cells(cell::IMLSTM, 0, 60)};
+  return r;
+}
+
+harness::RoutineSpec tactry() {
+  harness::RoutineSpec r = spec("TACTRY", "TACAN validity: ITACOK with neither IDS12 nor IDS13 set", &fl::tactry,
+                                SHARP_FIXED_FORM(fx::tactry), kNavigation);
+  r.inputs = {cells(cell::IDS12, kDiscrete, 0), cells(cell::IDS13, kDiscrete, 0)};
+  r.outputs = {cells(cell::ITACOK)};
+  return r;
+}
+
 constexpr double kDegPerRad = 180 / std::numbers::pi;
 
 // The MLS sites as SBLGSN takes them (the azimuth and DME collocated, heights up), and the TACAN
@@ -149,15 +170,19 @@ Area navigation_area() {
   for (const auto& value : navfilter_block_data()) block_data.push_back(value);
   // vor: VORTAC VORTRY VORDME (program_vor.cpp) after TACAN, before VLDNAV, which selects the VOR/DME.
   for (const auto& value : vor_block_data()) block_data.push_back(value);
+  // navrest: AUTONV FRMTO MODOFF NAVOFF (program_navcom.cpp) after VLDNAV, whose choice AUTONV may override.
+  for (const auto& value : navcom_block_data()) block_data.push_back(value);
   std::vector<harness::RoutineSpec> routines = {
       sblgsn(),         tacan(),          vortac_routine(), vortry_routine(), vordme_routine(),
       vhfils(),         sbils(),          vldnav(),         airacc_routine(), dircos_routine(),
-      inerac_routine(), comfil_routine(), inergm_routine(), wind_routine(),   ilswnd_routine()};
+      inerac_routine(), comfil_routine(), inergm_routine(), wind_routine(),   ilswnd_routine(),
+      mlstry(),         tactry(),  // navrest: called by VLDNAV
+      autonv_routine(), frmto_routine(),  modoff_routine(), navoff_routine()};
   // COMFIL's and INERGM's closed-loop tolerances follow from the fix routines' (program_navfilter.cpp).
   derive_loop_tolerances(routines, block_data);
   return {std::move(routines),
-          {"SBLGSN", "TACAN", "VORTAC", "VORTRY", "VORDME", "VHFILS", "SBILS", "VLDNAV", "AIRACC", "DIRCOS", "INERAC",
-           "COMFIL", "INERGM", "WIND", "ILSWND"},
+          {"SBLGSN", "TACAN", "VORTAC", "VORTRY", "VORDME", "VHFILS", "SBILS", "VLDNAV", "AUTONV", "FRMTO", "MODOFF",
+           "NAVOFF", "AIRACC", "DIRCOS", "INERAC", "COMFIL", "INERGM", "WIND", "ILSWND"},
           block_data};
 }
 

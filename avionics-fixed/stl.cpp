@@ -60,10 +60,13 @@ std::vector<common::CellSpec> specs() {
 #include "avionics-fixed/stl_ils_cells.def"  // nav-ils: the ILS cells
 #include "avionics-fixed/stl_wind_cells.def"  // nav-wind: AIRACC, WIND, ILSWND (issue 7)
 #include "avionics-fixed/stl_vor_cells.def"  // vor: VORDME, VORTAC, VORTRY (issue 7)
+#include "avionics-fixed/stl_navcom_cells.def"  // navrest: AUTONV, FRMTO, MODOFF, NAVOFF (issue 7)
 #include "avionics-fixed/stl_navfilter_cells.def"
 #include "avionics-fixed/stl_guidance_cells.def"  // traj: the reference trajectory (issue 8)
 #include "avionics-fixed/stl_g4dbeg_cells.def"  // g4dbeg: the 4D guidance (issue 8)
 #include "avionics-fixed/stl_approach_cells.def"  // approach: glide slope and flare (issue 8)
+#include "avionics-fixed/stl_locapp_cells.def"  // locapp: the lateral MLS approach (issue 8)
+#include "avionics-fixed/stl_ap4d_cells.def"  // ap4d: the 4D autopilot (issue 8)
 #include "avionics-fixed/stl_user_cells.def"
 #undef STL_ALIAS
 #undef STL_ARRAY

@@ -1,6 +1,7 @@
 # sharp_avionics_float: the float (NEWFL) forms of the avionics routines, in physical units
 # (docs/routines.md). Headers are included as "avionics-float/<name>.hpp" from the repository root.
 add_library(sharp_avionics_float
+  ap4d.cpp
   approach.cpp
   clock.cpp
   engage.cpp
@@ -13,7 +14,9 @@ add_library(sharp_avionics_float
   lateral.cpp
   latint.cpp
   limit.cpp
+  locapp.cpp
   modes.cpp
+  navcom.cpp
   navigation.cpp
   navfilter.cpp
   pitch.cpp

@@ -4,6 +4,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "avionics-fixed/guidance.hpp"
 #include "avionics-float/block.hpp"
 #include "harness/waypoints.hpp"
 
@@ -28,16 +29,24 @@ std::vector<harness::Waypoint> waypoints(FloatBlock c, int n) {
 
 }  // namespace
 
+// A slice a frame as the NEWFI form (avionics-fixed/guidance.hpp): the exact geometry of the whole
+// list, of which the frame writes its waypoints; in a run the earlier slices wrote the same values.
 void wpintz(FloatBlock c) {
   if (at(c, cell::IMODE) <= 0) return;   // the I.C. mode: the trajectory is set up, not yet flown
-  if (at(c, cell::IWPVAL) != 0) return;  // once, at the start of operate
-  at(c, cell::IWPVAL) = kSet;
-  at(c, cell::IWPERR) = 0;
+  if (at(c, cell::IWPVAL) != 0) return;  // computed
   const int n = std::min(static_cast<int>(at(c, cell::INWP)), harness::kMaxWaypoints);
-  if (n < 2) return;
+  if (n < 2) return;  // no list: nothing to compute, nothing set
+  int done = static_cast<int>(at(c, cell::IWPNXT));
+  if (done < 0 || done >= n) done = 0;  // a list shortened under way starts again
+  if (done == 0) at(c, cell::IWPERR) = 0;
+  const int last = std::min(done + avionics_fixed::kWaypointsPerFrame, n);
   const harness::Trajectory t = harness::trajectory(waypoints(c, n), element(c, cell::IWPTI, 1));
-  at(c, cell::IWPERR) = t.fault_waypoint;
-  for (int i = 1; i <= n; ++i) {
+  // The first fault: a waypoint where the one before it is, found where the list starts, or else
+  // the first in the order of the waypoints, this slice's or an earlier one's.
+  const bool found = t.fault == harness::WaypointFault::same_place || t.fault_waypoint <= last;
+  if (at(c, cell::IWPERR) == 0 && t.fault_waypoint != 0 && found)
+    at(c, cell::IWPERR) = t.fault_waypoint;
+  for (int i = done + 1; i <= last; ++i) {
     const harness::WaypointGeometry& g = t.points[static_cast<std::size_t>(i - 1)];
     element(c, cell::IWPVI, i) = g.speed_kt;
     element(c, cell::IWPCI, i) = g.course_deg;
@@ -48,6 +57,12 @@ void wpintz(FloatBlock c) {
     element(c, cell::IWPGI, i) = g.gamma_deg;
     element(c, cell::IWPTI, i) = g.time_s;
   }
+  if (last < n) {
+    at(c, cell::IWPNXT) = last;
+    return;
+  }
+  at(c, cell::IWPNXT) = 0;
+  at(c, cell::IWPVAL) = kSet;
 }
 
 }  // namespace sharp::avionics_float

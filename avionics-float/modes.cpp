@@ -3,13 +3,14 @@
 #include <array>
 #include <utility>
 
+#include "avionics-float/ap4d.hpp"
 #include "avionics-float/block.hpp"
 
 namespace sharp::avionics_float {
 namespace {
 
-constexpr double kIasHold = 3, kAltitudeSelect = 7, kAltitudeHold = 6, kHeadingHold = 9, kGlideslope = 14,
-                 kGoAround = 16, kFlare = 17;
+constexpr double kIasHold = 3, kIasSelect = 4, kAltitudeSelect = 7, kAltitudeHold = 6, kHeadingHold = 9,
+                 kGlideslope = 14, kGoAround = 16, kFlare = 17;
 
 // The buttons MODEIL takes, in the order it reads them (the higher mode of an axis wins), with the
 // arm word of their axis.
@@ -50,13 +51,26 @@ void autothrottle_mode(FloatBlock c) {
     engaged = 0;  // the flare: the throttle held
     return;
   }
-  double& armed = at(c, stl::IATARM);
-  if (armed != 0) {
-    engaged = armed;
-    armed = 0;
-    return;
-  }
+  if (fourd::speed_engage(c, kIasSelect)) return;  // full auto's arm waits for 4D (docs/ap4d.md)
   if (engaged == 0 || engaged == kGoAround) engaged = kIasHold;
+}
+
+// The lateral MLS mode's arm and engage (docs/approach.md, "Lateral approach").
+void lateral_mls_mode(FloatBlock c) {
+  constexpr double kLateralMls = 14;
+  double& armed = at(c, stl::ILCARM);
+  double& captured = at(c, stl::ILCPFG);
+  // Full auto's roll arm keeps it: the 4D lateral mode flies until RMLS captures.
+  const double roll_arm = at(c, stl::IRARM);
+  if (at(c, stl::IRMODE) == kGoAround || (roll_arm != 0 && roll_arm != fourd::kFullAuto)) {
+    armed = 0;
+    captured = 0;
+  }
+  if (at(c, stl::IPARM) == kGlideslope) {
+    armed = kSet;
+    captured = 0;
+  }
+  if (captured != 0) at(c, stl::IRMODE) = kLateralMls;
 }
 
 }  // namespace
@@ -77,6 +91,7 @@ void modeil(FloatBlock c) {
     state = kSet;
     element(c, stl::ID, 1) = 0;
   }
+  fourd::take_press(c);  // FULL AUTO, ID(2): mode 1 on the three axes (docs/ap4d.md)
   for (const auto& [mode, axis] : kPresses) {
     double& button = element(c, stl::ID, mode + 1);
     if (button == 0) continue;
@@ -99,18 +114,14 @@ void apexec(FloatBlock c) {
     return;
   }
   double& pitch_arm = at(c, stl::IPARM);
-  double& roll_arm = at(c, stl::IRARM);
   if (at(c, stl::IGAARM) != 0) {
     pitch = kGoAround;
     roll = kGoAround;
     pitch_arm = 0;
     at(c, stl::IGAARM) = 0;
   }
-  if (pitch_arm != 0) {
-    pitch = pitch_arm;
-    pitch_arm = 0;
-    at(c, stl::IALCAP) = 0;
-  }
+  lateral_mls_mode(c);  // the lateral MLS mode: armed by the MLS button, engaged on capture
+  fourd::pitch_engage(c, kGlideslope);  // full auto waits for the guidance (docs/ap4d.md)
   if (pitch == kAltitudeSelect && at(c, stl::IALCAP) != 0) pitch = kAltitudeHold;
   if (pitch == kGlideslope) {
     if (at(c, stl::IEXFLR) != 0)
@@ -118,10 +129,7 @@ void apexec(FloatBlock c) {
     else if (at(c, stl::IGSOFF) != 0)
       pitch = 0;
   }
-  if (roll_arm != 0) {
-    roll = roll_arm;
-    roll_arm = 0;
-  }
+  fourd::roll_engage(c);  // full auto waits for the guidance (docs/ap4d.md)
   if (roll == kGoAround && pitch != kGoAround) roll = kHeadingHold;
   autothrottle_mode(c);
 }

@@ -73,14 +73,22 @@ void tacan(FloatBlock c) {
                   cell::ITCHOR, cell::IXTCN, cell::IYTCN});
 }
 
-void vldnav(FloatBlock c) {
+// navrest: MLSTRY and TACTRY, routines of their own that VLDNAV calls.
+void mlstry(FloatBlock c) {
   const bool mls = mls_usable(c);
-  const double delay = at(c, cell::IMLSDL);
   at(c, cell::IMLSOK) = mls ? kSet : 0;
   const double frames = at(c, cell::IMLSTM);
-  at(c, cell::IMLSTM) = mls ? (frames < delay ? frames + 1 : frames) : 0;
-  const bool tacan = at(c, cell::IDS12) == 0 && at(c, cell::IDS13) == 0;
-  at(c, cell::ITACOK) = tacan ? kSet : 0;
+  at(c, cell::IMLSTM) = mls ? (frames < at(c, cell::IMLSDL) ? frames + 1 : frames) : 0;
+}
+
+void tactry(FloatBlock c) { at(c, cell::ITACOK) = at(c, cell::IDS12) == 0 && at(c, cell::IDS13) == 0 ? kSet : 0; }
+
+void vldnav(FloatBlock c) {
+  mlstry(c);
+  tactry(c);
+  const bool mls = at(c, cell::IMLSOK) != 0;
+  const bool tacan = at(c, cell::ITACOK) != 0;
+  const double delay = at(c, cell::IMLSDL);
   at(c, cell::IDRFLG) = 0;
   // nav-ils: the ILS when IILSSL selects it and VHFILS found it usable (avionics-float/ils.cpp).
   if (at(c, cell::IILSSL) != 0 && at(c, cell::IILSOK) != 0) {

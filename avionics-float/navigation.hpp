@@ -15,6 +15,8 @@ void station_fix(harness::FloatBlock c, const StationCells& s);
 
 void sblgsn(harness::FloatBlock c);
 void tacan(harness::FloatBlock c);
-void vldnav(harness::FloatBlock c);
+void vldnav(harness::FloatBlock c);  // calls MLSTRY and TACTRY
+void mlstry(harness::FloatBlock c);
+void tactry(harness::FloatBlock c);
 
 }  // namespace sharp::avionics_float

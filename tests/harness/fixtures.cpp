@@ -12,7 +12,7 @@ namespace sharp::harness::fixtures {
 namespace {
 
 using MisscaledAttitude = fixed::Scaled<std::ratio<46080>, fixed::unit::deg>;
-constexpr int kMonitorCell = 1600;  // the block's last cell, free in the STL table
+constexpr int kMonitorCell = 1400;  // the report's IA(1400)'s last cell, free in the STL table (1600 is IWPNXT)
 inline constexpr fixed::Cell<MisscaledAttitude> IMISCL{"IMISCL", kMonitorCell};
 inline constexpr fixed::Routine kPitmis{"PITMIS"};
 

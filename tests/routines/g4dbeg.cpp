@@ -19,6 +19,7 @@
 #include "fixed/fixed.hpp"
 #include "harness/cells.hpp"
 #include "harness/scenario.hpp"
+#include "image/image.hpp"
 #include "tests/routines/fixture.hpp"
 
 using namespace sharp;
@@ -64,6 +65,23 @@ Block shipped() {
 using Floats = std::vector<double>;
 double& at(Floats& f, int number) { return f[static_cast<std::size_t>(number) - 1]; }
 double at(const Floats& f, int number) { return f[static_cast<std::size_t>(number) - 1]; }
+
+// WPINTZ computes a slice of the list a frame (docs/guidance.md): the frames until IWPVAL is set.
+constexpr int kWpintzFrames = 10;  // 30 waypoints at 3 a frame
+
+Block fixed_trajectory() {
+  Block b = shipped();
+  for (int frame = 0; frame < kWpintzFrames && counts(b, cell::IWPVAL.number) == 0; ++frame) b = run_fixed(wpintz(), b);
+  REQUIRE(counts(b, cell::IWPVAL.number) != 0);
+  return b;
+}
+
+Floats float_trajectory() {
+  Floats f = run_float(wpintz(), shipped());
+  for (int frame = 1; frame < kWpintzFrames && at(f, cell::IWPVAL.number) == 0; ++frame) wpintz().floating(f);
+  REQUIRE(at(f, cell::IWPVAL.number) != 0);
+  return f;
+}
 
 // One point of the walk along the trajectory, with the segment that holds it.
 struct Sample {
@@ -173,7 +191,7 @@ void check_fixed_against_float(const Block& in, Worst& worst) {
 }  // namespace
 
 TEST_CASE("G4DBEG on the shipped path: no cross-track or altitude error, the walk's distance, its segments", "[g4dbeg]") {
-  Floats f = run_float(wpintz(), shipped());
+  Floats f = float_trajectory();
   REQUIRE(at(f, cell::IWPERR.number) == 0);
   at(f, cell::IVGNAV.number) = 72 * kFtPerSecondPerKt;
   const std::vector<Sample> path = walk(f, 5);
@@ -214,7 +232,7 @@ TEST_CASE("G4DBEG on the shipped path: no cross-track or altitude error, the wal
 }
 
 TEST_CASE("G4DBEG's along-path position is each waypoint's station at the midpoint of its turn", "[g4dbeg]") {
-  Floats f = run_float(wpintz(), shipped());
+  Floats f = float_trajectory();
   for (int i = 2; i <= 3; ++i) {
     const double turn = wrap(at(f, element(cell::IWPCI, i)) - at(f, element(cell::IWPCI, i - 1)));
     const double half = (at(f, element(cell::IWPCI, i - 1)) + turn / 2 + (turn < 0 ? 90 : -90)) / kDegPerRad;
@@ -233,7 +251,7 @@ TEST_CASE("G4DBEG's along-path position is each waypoint's station at the midpoi
 }
 
 TEST_CASE("G4DBEG's phantom follows the schedule's constant acceleration every 10 s", "[g4dbeg]") {
-  Floats f = run_float(wpintz(), shipped());
+  Floats f = float_trajectory();
   place(f, at(f, element(cell::IWPXI, 1)), at(f, element(cell::IWPYI, 1)), 2100);
   g4dbeg().floating(f);  // the first frame: IG4TIM from IWPTI(1), the phantom at waypoint 1
   CHECK(at(f, cell::IG4SPH.number) == Approx(0).margin(1e-9));
@@ -274,7 +292,7 @@ TEST_CASE("G4DBEG's phantom follows the schedule's constant acceleration every 1
 }
 
 TEST_CASE("G4DBEG's speed command is V_ref - delta s / 60 s within the waypoint's window", "[g4dbeg]") {
-  Floats f = run_float(wpintz(), shipped());
+  Floats f = float_trajectory();
   at(f, cell::IG4WP.number) = 2;
   at(f, cell::IG4CNT.number) = 4;
   at(f, cell::IG4SPH.number) = 1000;
@@ -316,8 +334,8 @@ TEST_CASE("G4DBEG's speed command is V_ref - delta s / 60 s within the waypoint'
 }
 
 TEST_CASE("G4DBEG's fixed form follows the shipped path as the float form does", "[g4dbeg]") {
-  Block b = run_fixed(wpintz(), shipped());
-  const Floats f = run_float(wpintz(), shipped());
+  Block b = fixed_trajectory();
+  const Floats f = float_trajectory();
   set(b, cell::IVGNAV.number, 72 * kFtPerSecondPerKt);
   Worst worst;
   for (const Sample& p : walk(f, 10)) {
@@ -337,32 +355,198 @@ TEST_CASE("G4DBEG's fixed form follows the shipped path as the float form does",
   worst.report();
 }
 
-TEST_CASE("G4DBEG's fixed form is within its declared LSBs of the float form, and overflows nowhere, on random states", "[g4dbeg]") {
-  const Block trajectory = run_fixed(wpintz(), shipped());
-  const Floats f = run_float(wpintz(), shipped());
-  const std::vector<Sample> path = walk(f, 5);
-  std::mt19937_64 rng(1975);
+namespace {
+
+// A random state about the shipped path: a point of the walk (40 ft or more from its segment's ends)
+// moved up to 500 ft either side, on that segment, any height, speed, time, frame count and phantom.
+Block random_state(const Block& trajectory, const std::vector<Sample>& path, std::mt19937_64& rng, const Sample** drawn) {
   std::uniform_real_distribution<double> unit(0, 1);
   const auto between = [&](double a, double b) { return a + (b - a) * unit(rng); };
+  const Sample* p = nullptr;
+  do p = &path[static_cast<std::size_t>(unit(rng) * static_cast<double>(path.size()))];
+  while (p->to_ends < 40);
+  *drawn = p;
+  Block b = trajectory;
+  const double offset = between(-500, 500), right = (p->course + 90) / kDegPerRad;
+  set(b, cell::IXNAV.number, p->x + offset * std::cos(right));
+  set(b, cell::IYNAV.number, p->y + offset * std::sin(right));
+  set(b, cell::IHNAV.number, between(0, 2500));
+  set(b, cell::IVGNAV.number, between(50, 250));
+  set(b, cell::IG4WP.number, p->waypoint);
+  set(b, cell::IG4ARC.number, p->arc ? -1 : 0);
+  set(b, cell::IG4TIM.number, between(0, 320));
+  set_counts(b, cell::IG4CNT.number, static_cast<int>(unit(rng) * 200));
+  set(b, cell::IG4SPH.number, between(0, 34000));
+  set(b, cell::IG4VR.number, between(50, 200));
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("G4DBEG's fixed form is within its declared LSBs of the float form, and overflows nowhere, on random states", "[g4dbeg]") {
+  const Block trajectory = fixed_trajectory();
+  const Floats f = float_trajectory();
+  const std::vector<Sample> path = walk(f, 5);
+  std::mt19937_64 rng(1975);
   Worst worst;
-  int drawn = 0;
-  while (drawn < 3000) {
-    const Sample& p = path[static_cast<std::size_t>(unit(rng) * static_cast<double>(path.size()))];
-    if (p.to_ends < 40) continue;
-    ++drawn;
-    Block b = trajectory;
-    const double offset = between(-500, 500), right = (p.course + 90) / kDegPerRad;
-    set(b, cell::IXNAV.number, p.x + offset * std::cos(right));
-    set(b, cell::IYNAV.number, p.y + offset * std::sin(right));
-    set(b, cell::IHNAV.number, between(0, 2500));
-    set(b, cell::IVGNAV.number, between(50, 250));
-    set(b, cell::IG4WP.number, p.waypoint);
-    set(b, cell::IG4ARC.number, p.arc ? -1 : 0);
-    set(b, cell::IG4TIM.number, between(0, 320));
-    set_counts(b, cell::IG4CNT.number, static_cast<int>(unit(rng) * 200));
-    set(b, cell::IG4SPH.number, between(0, 34000));
-    set(b, cell::IG4VR.number, between(50, 200));
-    check_fixed_against_float(b, worst);
+  for (int drawn = 0; drawn < 3000; ++drawn) {
+    const Sample* p = nullptr;
+    check_fixed_against_float(random_state(trajectory, path, rng, &p), worst);
   }
   worst.report();
+}
+
+namespace {
+
+// The listing's time per call, in the two kinds of frame: the phantom's update (IG4CNT was 0: the
+// schedule's search, the fraction's and the arrivals' quotients) and the others.
+struct Timing {
+  double update = 0, ordinary = 0;
+  int updates = 0, frames = 0;
+  void add(const Block& after, double micros) {
+    ++frames;
+    if (counts(after, cell::IG4CNT.number) == 1) {
+      ++updates;
+      update = std::max(update, micros);
+    } else {
+      ordinary = std::max(ordinary, micros);
+    }
+  }
+};
+
+// Fixed against the listing on one frame: every covered cell of the block to the bit. Returns the
+// fixed form's block.
+Block check_listing(Emulated& emulated, const Block& in, Timing& timing) {
+  const Block fixed = run_fixed(g4dbeg(), in);
+  const Block listing = emulated.run(g4dbeg(), in);
+  for (int c = 1; c <= static_cast<int>(in.size()); ++c) {
+    if (!program().block->covering(c) || word_of(fixed, c) == word_of(listing, c)) continue;
+    INFO("cell " << c << " (" << program().block->covering(c)->name << ") fixed " << word_of(fixed, c).bits()
+                 << " listing " << word_of(listing, c).bits());
+    CHECK(word_of(fixed, c).bits() == word_of(listing, c).bits());
+  }
+  timing.add(fixed, emulated.last().micros);
+  return fixed;
+}
+
+}  // namespace
+
+TEST_CASE("G4DBEG's listing lies in its part of bank 5, with its 36-bit work word at an even address", "[g4dbeg]") {
+  // ADDA and SUBA read the pair at the even address below an odd one: an odd GDQ would add the wrong
+  // words without a fault.
+  const image::Symbol* pair = assembled().find_symbol("GDQ");
+  REQUIRE(pair);
+  CHECK(pair->value % 2 == 0);
+  int routines = 0;
+  for (const image::Routine& r : assembled().routines) {
+    if (r.name != "G4DBEG" && r.name.rfind("GD", 0) != 0) continue;
+    ++routines;
+    INFO(r.name);
+    CHECK(r.entry >= 050000);
+    CHECK(r.last <= 053777);
+  }
+  CHECK(routines == 9);
+}
+
+TEST_CASE("G4DBEG's listing agrees to the bit with the fixed form", "[g4dbeg]") {
+  Emulated emulated;
+  const Block trajectory = fixed_trajectory();
+  const Floats f = float_trajectory();
+  Timing timing;
+  SECTION("along the shipped path, frame after frame from the first") {
+    // Each step of the walk a frame, the state carried: the first frame, every phantom update (every
+    // 200 frames), the speed law on every 4th and the sequencing at each segment's end.
+    Block b = trajectory;
+    set(b, cell::IVGNAV.number, 72 * kFtPerSecondPerKt);
+    int sequenced = 0;
+    for (const Sample& p : walk(f, 10)) {
+      set(b, cell::IXNAV.number, p.x);
+      set(b, cell::IYNAV.number, p.y);
+      set(b, cell::IHNAV.number, height_at(f, p.s) + 20);
+      const int prior = counts(b, cell::IG4WP.number) * 2 + (counts(b, cell::IG4ARC.number) != 0);
+      b = check_listing(emulated, b, timing);
+      if (counts(b, cell::IG4WP.number) * 2 + (counts(b, cell::IG4ARC.number) != 0) != prior) ++sequenced;
+    }
+    CHECK(sequenced == 6);  // the first frame's, then the five of the path
+    CHECK(timing.updates == (timing.frames + 199) / 200);
+  }
+  SECTION("random states about the path, behind their segment so that one frame sequences through several") {
+    const std::vector<Sample> path = walk(f, 5);
+    std::mt19937_64 rng(1819);
+    std::uniform_int_distribution<int> behind(0, 4), frames(0, 7);
+    int several = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const Sample* p = nullptr;
+      Block b = random_state(trajectory, path, rng, &p);
+      // Up to four segments behind the point (waypoint 2's line at the least), and IG4CNT 0 in one
+      // frame of eight so that the phantom's phase is drawn as often as the speed law's.
+      const int segment = std::max(2 * p->waypoint + (p->arc ? 1 : 0) - behind(rng), 4);
+      set_counts(b, cell::IG4WP.number, segment / 2);
+      set_counts(b, cell::IG4ARC.number, segment % 2 == 1 ? -1 : 0);
+      if (frames(rng) == 0) set_counts(b, cell::IG4CNT.number, 0);
+      if (frames(rng) == 0) set(b, cell::IG4TIM.number, -5);  // before the schedule
+      if (frames(rng) == 0) set_counts(b, cell::IG4WP.number, 40);  // beyond the list: its last line
+      const Block out = check_listing(emulated, b, timing);
+      if (counts(out, cell::IG4WP.number) * 2 + (counts(out, cell::IG4ARC.number) != 0) > segment + 1) ++several;
+    }
+    CHECK(several > 300);
+    CHECK(timing.updates > 200);
+  }
+  SECTION("the registration's own draws, as tests/routines/equivalence.cpp draws a routine's vectors") {
+    // The spec's intervals, with BLOCK DATA's empty trajectory: degenerate legs of no length.
+    std::mt19937_64 rng(1975);
+    int active = 0;
+    for (int k = 0; k < 2000; ++k) {
+      const Block in = random_vector(g4dbeg(), rng);
+      if (check_listing(emulated, in, timing) != in) ++active;
+    }
+    CHECK(active > 300);
+  }
+  SECTION("minus zero in the inputs and the state: the fixed form's compares are of values") {
+    std::mt19937_64 rng(1819);
+    const std::vector<Sample> path = walk(f, 5);
+    for (const int c : {cell::IXNAV.number, cell::IYNAV.number, cell::IHNAV.number, cell::IVGNAV.number,
+                        cell::IG4WP.number, cell::IG4ARC.number, cell::IG4TIM.number, cell::IG4CNT.number,
+                        cell::IG4SPH.number, cell::IG4VR.number, cell::INWP.number})
+      for (int k = 0; k < 20; ++k) {
+        const Sample* p = nullptr;
+        Block b = random_state(trajectory, path, rng, &p);
+        word_of(b, c) = word::Word::minus_zero();
+        INFO("cell " << c);
+        check_listing(emulated, b, timing);
+      }
+    // P - C of -0 in y, left of the centre: the fixed form's ATAN2 gives 180 deg for it (a value's
+    // compare), WPINTZ's WZCRS -180 deg (a sign bit's), which the listing avoids by adding +0 first.
+    // The two differ by a turn, which the half-turn reduction removes except on the reduction's edge:
+    // a turn right from course 90 deg to 180 deg (the entry radius along x) swept through 180 deg.
+    Block b = trajectory;
+    set(b, element(cell::IWPCI, 3), 180);
+    set(b, element(cell::IWPYRI, 3), 0);
+    set(b, cell::IXNAV.number, at(f, element(cell::IWPXRI, 3)) - 1500);
+    word_of(b, cell::IYNAV.number) = word::Word::minus_zero();
+    set_counts(b, cell::IG4WP.number, 3);
+    set_counts(b, cell::IG4ARC.number, -1);
+    set_counts(b, cell::IG4CNT.number, 1);
+    const Block out = check_listing(emulated, b, timing);
+    CHECK(counts(out, cell::IG4WP.number) == 4);  // 180 deg swept of the 90 deg turn: past its end
+  }
+  SECTION("the longest frame: the update with the schedule searched to its end, sequenced from the first line to the last") {
+    Block b = trajectory;
+    const int n = counts(b, cell::INWP.number);
+    set(b, cell::IXNAV.number, at(f, element(cell::IWPXI, n)) - 100);
+    set(b, cell::IYNAV.number, at(f, element(cell::IWPYI, n)));
+    set(b, cell::IHNAV.number, 30);
+    set(b, cell::IVGNAV.number, 65 * kFtPerSecondPerKt);
+    set_counts(b, cell::IG4WP.number, 2);
+    set(b, cell::IG4TIM.number, at(f, element(cell::IWPTI, n)) - 1);
+    set_counts(b, cell::IG4CNT.number, 0);
+    set(b, cell::IG4VR.number, 65);
+    const Block out = check_listing(emulated, b, timing);
+    CHECK(counts(out, cell::IG4WP.number) == n);
+    CHECK(counts(out, cell::IG4ARC.number) == 0);
+  }
+  std::printf("G4DBEG listing: %d frames, worst %.0f us at the phantom's update (%d), %.0f us otherwise\n",
+              timing.frames, timing.update, timing.updates, timing.ordinary);
+  CHECK(timing.update < 10000);  // a fifth of the 50 ms frame
+  CHECK(timing.ordinary < 10000);
 }

@@ -2,7 +2,8 @@
 // terminal-area trajectory against an independent construction (each turn's circle from the bisector
 // of its legs, tangent points as the centre's projections onto the legs, arcs from the angle the
 // centre sees), the fixed form against the float form within the declared tolerances on it and on
-// random lists, its faults, and the scenario's [[waypoint]] list with its errors.
+// random lists, the listing to the bit, each frame by frame over the slices a list takes, its faults,
+// and the scenario's [[waypoint]] list with its errors.
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -14,6 +15,7 @@
 #include <Eigen/Dense>
 
 #include "aircraft/units.hpp"
+#include "avionics-fixed/guidance.hpp"
 #include "avionics-fixed/program_guidance.hpp"
 #include "fixed/fixed.hpp"
 #include "harness/cells.hpp"
@@ -33,6 +35,48 @@ constexpr double kDegPerRad = aircraft::kDegPerRad;
 const harness::RoutineSpec& wpintz() {
   static const harness::RoutineSpec r = stoland::wpintz_routine();
   return r;
+}
+
+// The fault-heavy draws: the whole arrays within 3000 ft of the origin, radii 50..150 ft, random
+// courses, so that most lists turn beyond 170 deg somewhere and the faults run as much as the
+// geometry, and a list taken up at any waypoint (IWPNXT) from whatever the cells hold.
+const harness::RoutineSpec& faulty() {
+  static const harness::RoutineSpec r = [] {
+    harness::RoutineSpec spec = stoland::wpintz_routine();
+    spec.inputs = {harness::cells(cell::IMODE, -1, 1),       harness::cells(cell::INWP, 0, 30),
+                   harness::cells(cell::IWPXI, -3000, 3000), harness::cells(cell::IWPYI, -3000, 3000),
+                   harness::cells(cell::IWPZI, 0, 300),      harness::cells(cell::IWPRI, 50, 150),
+                   harness::cells(cell::IWPVMX, 0, 150),     harness::cells(cell::IWPVMN, 50, 80)};
+    spec.state = {harness::cells(cell::IWPVAL, -1, 0), harness::cells(cell::IWPNXT, 0, 30),
+                  harness::cells(cell::IWPVI, 60, 150), harness::cells(cell::IWPTI, 0, 100)};
+    return spec;
+  }();
+  return r;
+}
+
+constexpr int kPerFrame = avionics_fixed::kWaypointsPerFrame;
+constexpr int kMostFrames = (30 + kPerFrame - 1) / kPerFrame;  // a list of 30 waypoints
+
+bool valid(const Block& b) { return counts(b, cell::IWPVAL.number) != 0; }
+
+// The fixed form frame after frame from `in` until it sets IWPVAL, at most the frames of 30 waypoints
+// and one more (a list of fewer than 2 never sets it); `frames` counts the calls.
+Block fixed_list(const Block& in, int* frames = nullptr) {
+  Block b = in;
+  int k = 0;
+  while (k <= kMostFrames && !(k > 0 && valid(b))) {
+    b = run_fixed(wpintz(), b);
+    ++k;
+  }
+  if (frames) *frames = k;
+  return b;
+}
+
+// The float form the same way, on its own values from frame to frame.
+std::vector<double> float_list(const Block& in) {
+  std::vector<double> c = run_float(wpintz(), in);
+  for (int k = 1; k <= kMostFrames && c[static_cast<std::size_t>(cell::IWPVAL.number) - 1] == 0; ++k) wpintz().floating(c);
+  return c;
 }
 
 template <class Array>
@@ -141,27 +185,34 @@ Block flyable(std::mt19937_64& rng) {
   return b;
 }
 
-// The float form's block (physical values).
-std::vector<double> computed(const Block& in) { return run_float(wpintz(), in); }
+// The float form's block (physical values) once the whole list is computed.
+std::vector<double> computed(const Block& in) { return float_list(in); }
 
 double tolerance_lsb(int cell_number) {
-  const common::CellSpec* spec = program().block->covering(cell_number);
   for (const harness::Tolerance& t : wpintz().tolerances)
-    if (spec && spec->name == t.cell) return t.lsb;
+    if (harness::find_cell(*program().block, t.cell) == cell_number) return t.lsb;
   return 0;
 }
 
-// Fixed against float on one vector: every written cell within its declared LSBs.
+// Fixed against float on one list, each form frame by frame on its own results: after every frame
+// every written cell within its declared LSBs.
 void check_fixed_against_float(const Block& in) {
-  const Block fixed = run_fixed(wpintz(), in);
-  const std::vector<double> floating = run_float(wpintz(), in);
-  for (int n : written_cells(wpintz())) {
-    const double lsb = program().block->covering(n)->lsb();
-    const double difference = std::abs(floating[static_cast<std::size_t>(n) - 1] - physical(fixed, n));
-    INFO("cell " << n << " (" << program().block->covering(n)->name << ") float "
-                 << floating[static_cast<std::size_t>(n) - 1] << " fixed " << physical(fixed, n));
-    CHECK(difference <= (tolerance_lsb(n) + 1e-6) * lsb);
+  Block fixed = run_fixed(wpintz(), in);
+  std::vector<double> floating = run_float(wpintz(), in);
+  for (int frame = 1; frame <= kMostFrames; ++frame) {
+    for (int n : written_cells(wpintz())) {
+      const double lsb = program().block->covering(n)->lsb();
+      const double difference = std::abs(floating[static_cast<std::size_t>(n) - 1] - physical(fixed, n));
+      if (difference <= (tolerance_lsb(n) + 1e-6) * lsb) continue;
+      INFO("frame " << frame << " cell " << n << " (" << program().block->covering(n)->name << ") float "
+                    << floating[static_cast<std::size_t>(n) - 1] << " fixed " << physical(fixed, n));
+      CHECK(difference <= (tolerance_lsb(n) + 1e-6) * lsb);
+    }
+    if (valid(fixed)) break;
+    fixed = run_fixed(wpintz(), fixed);
+    wpintz().floating(floating);
   }
+  CHECK(valid(fixed));
 }
 
 std::string scenario_error(const std::string& waypoints) {
@@ -248,70 +299,156 @@ TEST_CASE("WPINTZ's fixed form is within its declared LSBs of the float form", "
     for (int k = 0; k < 2000; ++k) {
       const Block in = flyable(rng);
       INFO("list " << k << ", " << counts(in, cell::INWP.number) << " waypoints");
-      REQUIRE(run_float(wpintz(), in)[cell::IWPERR.number - 1] == 0);
+      REQUIRE(float_list(in)[cell::IWPERR.number - 1] == 0);
       check_fixed_against_float(in);
     }
   }
 }
 
-TEST_CASE("WPINTZ's fixed form overflows nowhere on the equivalence draws, faulty lists included", "[guidance]") {
+TEST_CASE("WPINTZ's fixed form overflows nowhere on fault-heavy draws, taken up at any waypoint", "[guidance]") {
   std::mt19937_64 rng(1975);
-  int computed = 0, faulty = 0;
+  int computed = 0, faulty_lists = 0;
   for (int k = 0; k < 3000; ++k) {
-    const Block in = random_vector(wpintz(), rng);
+    const Block in = random_vector(faulty(), rng);
     fixed::Context context;
     const fixed::Scope scope(context);
     Block out = in;
-    wpintz().fixed.recording(out);
+    for (int frame = 0; frame <= kMostFrames && !(frame > 0 && valid(out)); ++frame) faulty().fixed.recording(out);
     INFO((context.overflows().empty() ? std::string() : context.overflows().front().describe()));
     CHECK(context.overflow_count() == 0);
     if (out != in) ++computed;
-    if (counts(out, cell::IWPERR.number) != 0) ++faulty;
+    if (counts(out, cell::IWPERR.number) != 0) ++faulty_lists;
   }
-  // Both kinds are exercised: a third of the draws compute (operate, IWPVAL clear), most of them fault.
+  // Both kinds are exercised: a fifth of the draws compute (operate, IWPVAL clear, 2 or more
+  // waypoints), most of them fault.
   CHECK(computed > 600);
-  CHECK(faulty > 300);
-  CHECK(computed - faulty > 100);
+  CHECK(faulty_lists > 300);
+  CHECK(computed - faulty_lists > 100);
+}
+
+TEST_CASE("the equivalence draws are lists WPINTZ accepts, and a call computes their first slice", "[guidance]") {
+  std::mt19937_64 rng(1975);
+  int started = 0;
+  for (int k = 0; k < 500; ++k) {
+    Block in = random_vector(wpintz(), rng);
+    set(in, cell::IMODE.number, 1);
+    set(in, cell::IWPVAL.number, 0);
+    const int n = counts(in, cell::INWP.number);
+    INFO("draw " << k << ", " << n << " waypoints");
+    const Block once = run_fixed(wpintz(), in);
+    if (n < 2) {
+      CHECK(once == in);
+      continue;
+    }
+    ++started;
+    CHECK(counts(once, cell::IWPNXT.number) == (n <= kPerFrame ? 0 : kPerFrame));
+    CHECK(valid(once) == (n <= kPerFrame));
+    const Block all = fixed_list(in);
+    CHECK(valid(all));
+    CHECK(counts(all, cell::IWPERR.number) == 0);
+    CHECK(float_list(in)[cell::IWPERR.number - 1] == 0);
+  }
+  CHECK(started > 400);
 }
 
 namespace {
 
-// The listing (avionics-1819/guidance.s) takes 2.2 ms a waypoint and a call stops at the 50 ms frame,
-// so its lists here are cut to 20 waypoints (docs/guidance.md, "The 1819A listing").
-constexpr int kListingWaypoints = 20;
-
-void check_listing(Emulated& emulated, Block in) {
-  set(in, cell::INWP.number, std::min(counts(in, cell::INWP.number), kListingWaypoints));
-  const Block fixed = run_fixed(wpintz(), in);
-  const Block listing = emulated.run(wpintz(), in);
-  for (int c = 1; c <= static_cast<int>(in.size()); ++c) {
-    if (!program().block->covering(c) || word_of(fixed, c) == word_of(listing, c)) continue;
-    INFO("cell " << c << " (" << program().block->covering(c)->name << ")");
-    CHECK(word_of(fixed, c).bits() == word_of(listing, c).bits());
+// The listing along the fixed form's frames: each frame from the fixed block the frame before left,
+// every covered cell to the bit; the longest call seen is kept.
+void check_listing(Emulated& emulated, const Block& in, double& worst_micros) {
+  Block b = in;
+  for (int frame = 0; frame <= kMostFrames && !(frame > 0 && valid(b)); ++frame) {
+    const Block fixed = run_fixed(wpintz(), b);
+    const Block listing = emulated.run(wpintz(), b);
+    worst_micros = std::max(worst_micros, static_cast<double>(emulated.last().micros));
+    for (int c = 1; c <= static_cast<int>(b.size()); ++c) {
+      if (!program().block->covering(c) || word_of(fixed, c) == word_of(listing, c)) continue;
+      INFO("frame " << frame << " cell " << c << " (" << program().block->covering(c)->name << ")");
+      CHECK(word_of(fixed, c).bits() == word_of(listing, c).bits());
+    }
+    b = fixed;
   }
 }
 
+// WPINTZ's share of the listing's frame (docs/guidance.md, "In the frame").
+constexpr double kSliceMicros = 8000;
+
 }  // namespace
 
-TEST_CASE("WPINTZ's listing agrees to the bit with the fixed form", "[guidance]") {
+TEST_CASE("WPINTZ's listing agrees to the bit with the fixed form, frame by frame", "[guidance]") {
   Emulated emulated;
+  double worst = 0;
   SECTION("the shipped trajectory") {
-    check_listing(emulated, block_of(shipped()));
-    CHECK(emulated.last().micros < 15000);  // 5 waypoints: about 8.2 ms
+    check_listing(emulated, block_of(shipped()), worst);
+    CHECK(worst < kSliceMicros);
   }
-  SECTION("the equivalence draws, faulty lists included") {
+  SECTION("the equivalence draws") {
     std::mt19937_64 rng(1975);
-    for (int k = 0; k < 1000; ++k) check_listing(emulated, random_vector(wpintz(), rng));
+    for (int k = 0; k < 300; ++k) check_listing(emulated, random_vector(wpintz(), rng), worst);
+    CHECK(worst < kSliceMicros);
   }
-  SECTION("random flyable lists") {
+  SECTION("fault-heavy draws, taken up at any waypoint") {
     std::mt19937_64 rng(1975);
-    for (int k = 0; k < 300; ++k) check_listing(emulated, flyable(rng));
+    for (int k = 0; k < 1000; ++k) check_listing(emulated, random_vector(faulty(), rng), worst);
+    CHECK(worst < kSliceMicros);
+  }
+  SECTION("random flyable lists of up to 30 waypoints") {
+    std::mt19937_64 rng(1975);
+    for (int k = 0; k < 300; ++k) check_listing(emulated, flyable(rng), worst);
+    CHECK(worst < kSliceMicros);
+  }
+}
+
+TEST_CASE("WPINTZ computes a list a slice a frame, 30 waypoints in 10 frames", "[guidance]") {
+  std::mt19937_64 rng(1975);
+  Block in = flyable(rng);
+  while (counts(in, cell::INWP.number) != 30) in = flyable(rng);
+  Block b = in;
+  for (int frame = 1; frame < kMostFrames; ++frame) {
+    b = run_fixed(wpintz(), b);
+    INFO("frame " << frame);
+    CHECK(counts(b, cell::IWPNXT.number) == frame * kPerFrame);
+    CHECK(!valid(b));
+    // Each frame writes its own waypoints only: the next one's along-path distance is still the block's.
+    const int next = element(cell::IWPLI, frame * kPerFrame + 1);
+    CHECK(word_of(b, next) == word_of(in, next));
+  }
+  b = run_fixed(wpintz(), b);
+  CHECK(valid(b));
+  CHECK(counts(b, cell::IWPNXT.number) == 0);
+  CHECK(kMostFrames == 10);
+  int frames = 0;
+  CHECK(fixed_list(in, &frames) == b);
+  CHECK(frames == kMostFrames);
+  // A list shortened under way (IWPNXT at or beyond INWP) starts again, from a cleared IWPERR.
+  Block shortened = in;
+  set_counts(shortened, cell::INWP.number, 12);
+  set_counts(shortened, cell::IWPERR.number, 7);
+  const Block restarted = shortened;
+  set_counts(shortened, cell::IWPNXT.number, 12);
+  const Block again = run_fixed(wpintz(), shortened);
+  CHECK(counts(again, cell::IWPERR.number) == 0);
+  CHECK(counts(again, cell::IWPNXT.number) == kPerFrame);
+  CHECK(again == run_fixed(wpintz(), restarted));
+}
+
+TEST_CASE("without waypoints WPINTZ sets nothing", "[guidance]") {
+  Block in = block_data();
+  set(in, cell::IMODE.number, 1);
+  CHECK(run_fixed(wpintz(), in) == in);
+  Emulated emulated;
+  CHECK(emulated.run(wpintz(), in) == in);
+  CHECK(emulated.last().micros < 100);
+  const std::vector<double> floating = run_float(wpintz(), in);
+  for (int n : written_cells(wpintz())) {
+    INFO("cell " << n);
+    CHECK(floating[static_cast<std::size_t>(n) - 1] == physical(in, n));
   }
 }
 
 TEST_CASE("WPINTZ runs once, in operate", "[guidance]") {
   Block in = block_of(shipped());
-  const Block once = run_fixed(wpintz(), in);
+  const Block once = fixed_list(in);
   CHECK(counts(once, cell::IWPVAL.number) == -1);
   CHECK(counts(once, element(cell::IWPLI, 5)) > 30000);
   // Set: nothing changes, even with other waypoints.
@@ -332,7 +469,7 @@ TEST_CASE("WPINTZ names the first waypoint whose geometry fails, in both forms",
     set(in, element(cell::IWPXI, 4), -11998);
     set(in, element(cell::IWPYI, 4), -9000);  // back down the base leg: a 180 deg turn at 3
   }
-  CHECK(counts(run_fixed(wpintz(), in), cell::IWPERR.number) == 3);
+  CHECK(counts(fixed_list(in), cell::IWPERR.number) == 3);
   CHECK(computed(in)[cell::IWPERR.number - 1] == 3);
 }
 

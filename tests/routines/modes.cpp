@@ -205,8 +205,11 @@ TEST_CASE("the guidance modes' presses are kept for the issues that engage them;
   for (int mode : {1, 2, 5, 12, 13, 14, 15}) set(b, button(mode), kSet);
   frame(emulated, b);
   frame(emulated, b);
-  for (int mode : {1, 2, 5, 12, 13, 15}) CHECK(physical(b, button(mode)) == kSet);
+  for (int mode : {2, 5, 12, 13, 15}) CHECK(physical(b, button(mode)) == kSet);
   CHECK(physical(b, button(14)) == 0);  // taken: docs/approach.md
+  CHECK(physical(b, button(1)) == 0);   // FULL AUTO taken, its arms wait for the guidance: docs/ap4d.md
+  CHECK(physical(b, cell::IRARM.number) == 1);
+  CHECK(physical(b, cell::IATARM.number) == 1);
   CHECK(modes(b).pitch == 14);
   CHECK(modes(b).roll == 0);
   CHECK(modes(b).throttle == 3);

@@ -85,7 +85,7 @@ TEST_CASE("new-routine writes the three forms and registers them at the markers"
   CHECK(contains(cells, "STL_CELL(ITHSMS, THSMS, " + std::to_string(first + 1) + ", 360, 1, deg, 0,"));
   CHECK(contains(cells, "STL_CELL(IKSM, KSM, " + std::to_string(first + 2) + ", 1000, 1, one, 0,"));
   CHECK(first + 2 <= 1600);
-  CHECK(first > 1400);
+  CHECK(first > 1300);  // 1398..1400 in this tree, the highest run of three free cells
   CHECK(!contains(cells, "STL_CELL(ITHETA"));  // an existing cell is not added
   CHECK(contains(tree.read("avionics-1819/stlexc.s"), "RJP'ROLATT\n         RJP'SMOOTH "));
   const std::string registration = tree.read("avionics-fixed/program_user.cpp");
@@ -109,8 +109,8 @@ TEST_CASE("new-routine writes the three forms and registers them at the markers"
 TEST_CASE("a second routine takes the next slot and the next cells, and may follow the first", "[scaffold]") {
   const Tree tree;
   REQUIRE(tree.run(kSmooth).exit_code == 0);
-  // 1460: in a gap no area claims, so the explicit number is free.
-  const auto r = tree.run("GAIN2 --after SMOOTH --cell IG2OUT:output:1:discrete --first-cell 1460");
+  // 1491: in a gap no area claims, so the explicit number is free.
+  const auto r = tree.run("GAIN2 --after SMOOTH --cell IG2OUT:output:1:discrete --first-cell 1491");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   // The next free slot below the first routine's, which is taken now.
@@ -118,7 +118,7 @@ TEST_CASE("a second routine takes the next slot and the next cells, and may foll
   CHECK(second < first);
   CHECK(second % 0100 == 0);
   CHECK(contains(tree.read("avionics-1819/gain2.s"), "         STRZ'G2OUT\n"));  // no input of its scale: +0
-  CHECK(contains(tree.read("avionics-fixed/stl_user_cells.def"), "STL_CELL(IG2OUT, G2OUT, 1460, 1, 1, discrete,"));
+  CHECK(contains(tree.read("avionics-fixed/stl_user_cells.def"), "STL_CELL(IG2OUT, G2OUT, 1491, 1, 1, discrete,"));
   const std::string executive = tree.read("avionics-1819/stlexc.s");
   const std::size_t smooth = executive.find("         RJP'SMOOTH ");
   REQUIRE(smooth != std::string::npos);

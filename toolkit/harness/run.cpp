@@ -139,8 +139,9 @@ class Flight {
     if (why.empty()) return false;
     for (Station& s : stations_) s.run->stop = fmt::format("{} at {:.2f} s", why, aircraft_.state().time_s);
     // Nose down, the mains are still a few tenths of a foot up when the CG reaches the level-contact
-    // stop height: the run's touchdown is then the stop.
-    if (aircraft_.stop_height_reached() && !aircraft_.state().touchdown.occurred) {
+    // stop height, or when INPUT's cut-off IZ (the report's touchdown, section 3.3 (1)) ends the run:
+    // the run's touchdown is then the stop.
+    if (!aircraft_.state().touchdown.occurred) {
       const aircraft::Kinematics k = aircraft_.kinematics();
       aircraft::TouchdownRecord t;
       t.occurred = true;

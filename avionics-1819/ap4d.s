@@ -1,0 +1,470 @@
+3*****
+3
+3 THE 4D AUTOPILOT (TABLE 3.1 "4/D AUTOPILOT"; AVIONICS-FIXED/AP4D.HPP,
+3 DOCS/AP4D.MD): AP4DVT (PMODE 1), AP4DLT (RMODE 1), AP4DSP (THE 4D SPEED),
+3 AND THE FULL-AUTO STEPS OF MODEIL AND APEXEC (APFAP, APFPE, APFRE, APFSE).
+3 IN BANK 5 FROM 07000: THE STL CELLS AND BANK 1'S WORK WORDS THROUGH SR
+3 (SRBANK'1, ENTSR'011), SR OFF FOR THE CONSTANTS, THE WORK WORDS, THE CALLS
+3 AND THE RETURNS. LIMIT, SINCOS, VPGAMC AND VPFPA (BANK 1) ARE CALLED
+3 THROUGH ADDRESS WORDS: THE FPA LAW IS FPASEL'S, NOT A COPY.
+3
+         BANK'5
+         ORG'07000
+3*****
+3
+3 AP4DVT: V = MAX(VGND, 40 FT/S) AND THE FPA FROM VPGAMC; ENGAGED, D =
+3 LIMIT(KG4H LIMIT(G4EH, 200 FT)/V, G4GLM), G4GC STEPS BY FPARL TOWARD
+3 WPGI(G4WP) - D, THCOM = VPFPA ON G4GC ABOUT G4THR + G4INT, G4INT =
+3 LIMIT(G4INT + VPINC, THCML). NOT ENGAGED: G4GC = THE FPA, G4THR = VPCMD,
+3 G4INT = 0.
+3
+         ROUTINE
+AP4DVT   0'0                4D VERTICAL
+         IRJP'A4GAMP        VPGAMC: VPGAM THE FPA, VPV THE SPEED
+         SRBANK'1
+         ENTSR'011
+         ENTAL'APEN
+         JPALZ'A4VOFF       NOT ENGAGED
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALZ'A4VENG
+         SRBANK'1
+A4VOFF   ENTSR'011          NOT ENGAGED: FPASEL'S SYNCHRONISATION
+         ENTAL'VPGAM
+         STRAL'G4GC
+         ENTAL'VPCMD
+         STRAL'G4THR
+         STRZ'G4INT
+         SRBANK'P
+         ENTSR'0
+         IJP'AP4DVT
+         SRBANK'1
+A4VENG   ENTSR'011
+         ENTAL'G4EH         THE HEIGHT CORRECTION K_H E_H / V_G
+         SRBANK'P
+         ENTSR'0
+         ENTAU'A4H200
+         IRJP'A4LIMP
+         SRBANK'1
+         ENTSR'011
+         MULAL'KG4H
+         DIVAL'VPV
+         ENTAU'G4GLM
+         SRBANK'P
+         ENTSR'0
+         IRJP'A4LIMP
+         STRAL'A4T
+         SRBANK'1
+         ENTSR'011
+         ENTB'G4WP          THE SEGMENT'S FLIGHT-PATH ANGLE, LESS IT
+         ENTALB'WPGI-1
+         SRBANK'P
+         ENTSR'0
+         SUBAL'A4T
+         SRBANK'1
+         ENTSR'011
+         SUBAL'G4GC         G4GC STEPS TOWARD IT BY FPARL
+         ENTAU'FPARL
+         SRBANK'P
+         ENTSR'0
+         IRJP'A4LIMP
+         SRBANK'1
+         ENTSR'011
+         ADDAL'G4GC
+         STRAL'G4GC
+         STRAL'VPGC         FPASEL'S LAW ON IT
+         ENTAL'G4THR
+         STRAL'VPREF
+         ENTAL'G4INT
+         STRAL'VPINT
+         SRBANK'P
+         ENTSR'0
+         IRJP'A4FPAP
+         SRBANK'1
+         ENTSR'011
+         STRAL'THCOM
+         ENTAL'VPINC        THE INTEGRAL, LIMITED BY THCML
+         ADDAL'G4INT
+         ENTAU'THCML
+         SRBANK'P
+         ENTSR'0
+         IRJP'A4LIMP
+         SRBANK'1
+         ENTSR'011
+         STRAL'G4INT
+         SRBANK'P
+         ENTSR'0
+         IJP'AP4DVT
+3*****
+3
+3 AP4DLT, ENGAGED: S, C = SINCOS(G4PSR TO +-180 DEG); G4EYD = (YDNAV C -
+3 XDNAV S) SHIFTED 15, THE VELOCITY ACROSS THE COURSE; PHICOM = LIMIT(G4PHR -
+3 KG4Y LIMIT(G4EY, 2000 FT)/1000 - KG4YD LIMIT(G4EYD, 200 FT/S)/1000, PHHDL).
+3
+         ROUTINE
+AP4DLT   0'0                4D LATERAL
+         SRBANK'1
+         ENTSR'011
+         ENTAL'APEN
+         JPALZ'A4LEND       NOT ENGAGED
+         ENTAL'RMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALNZ'A4LEND
+         SRBANK'1
+         ENTSR'011
+         ENTAL'G4PSR        THE COURSE TO +-180 DEG
+         SRBANK'P
+         ENTSR'0
+         STRAL'A4T
+         ENTAL'A4D180
+         CMAL'A4T
+         JPALNG'A4LESS      ABOVE 180 DEG: ONE TURN LESS
+         ENTAL'A4T
+         CMAL'A4DM18
+         JPALNG'A4MORE      BELOW -180 DEG: ONE TURN MORE
+         JP'A4TRIG
+A4LESS   ENTAL'A4T
+         SUBAL'A4D360
+         STRAL'A4T
+         JP'A4TRIG
+A4MORE   ENTAL'A4T
+         ADDAL'A4D360
+         STRAL'A4T
+A4TRIG   ENTAL'A4T
+         IRJP'A4SCP         SINCOS: AL = S, AU = C AT 2**15
+         STRAL'A4S
+         STRAU'A4C
+         SRBANK'1
+         ENTSR'011
+         MULAL'XDNAV        XDNAV S
+         SRBANK'P
+         ENTSR'0
+         STRAL'A4P
+         STRAU'A4P+1
+         ENTAL'A4C
+         SRBANK'1
+         ENTSR'011
+         MULAL'YDNAV        YDNAV C - XDNAV S
+         SRBANK'P
+         ENTSR'0
+         SUBA'A4P
+         RSHA'15
+         SRBANK'1
+         ENTSR'011
+         STRAL'G4EYD
+         SRBANK'P
+         ENTSR'0
+         ENTAU'A4R200       THE RATE TERM
+         IRJP'A4LIMP
+         SRBANK'1
+         ENTSR'011
+         MULAL'KG4YD
+         DIVAL'D1000
+         SRBANK'P
+         ENTSR'0
+         STRAL'A4T
+         SRBANK'1
+         ENTSR'011
+         ENTAL'G4EY         THE OFFSET TERM
+         SRBANK'P
+         ENTSR'0
+         ENTAU'A4Y2K
+         IRJP'A4LIMP
+         SRBANK'1
+         ENTSR'011
+         MULAL'KG4Y
+         DIVAL'D1000
+         SRBANK'P
+         ENTSR'0
+         STRAL'A4T2
+         SRBANK'1
+         ENTSR'011
+         ENTAL'G4PHR        THE REFERENCE BANK LESS BOTH
+         SRBANK'P
+         ENTSR'0
+         SUBAL'A4T2
+         SUBAL'A4T
+         SRBANK'1
+         ENTSR'011
+         ENTAU'PHHDL
+         SRBANK'P
+         ENTSR'0
+         IRJP'A4LIMP
+         SRBANK'1
+         ENTSR'011
+         STRAL'PHICOM
+         SRBANK'P
+A4LEND   ENTSR'0
+         IJP'AP4DLT
+3*****
+3
+3 AP4DSP: WITH THE AUTOPILOT ENGAGED, ATENG 4 (IAS SELECT) AND AN AXIS IN 4D,
+3 ASDSP = G4VC: TASS FLIES IT AT ASRTL.
+3
+         ROUTINE
+AP4DSP   0'0                4D SPEED
+         SRBANK'1
+         ENTSR'011
+         ENTAL'APEN
+         JPALZ'A4SEND       NOT ENGAGED
+         ENTAL'ATENG
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M4
+         JPALNZ'A4SEND      NOT IAS SELECT
+         RJP'A4AXIS
+         JPALZ'A4SEND       NO AXIS IN 4D
+         SRBANK'1
+         ENTSR'011
+         ENTAL'G4VC
+         STRAL'ASDSP
+         SRBANK'P
+A4SEND   ENTSR'0
+         IJP'AP4DSP
+3*****
+3
+3 APFAP (MODEIL): A PRESS OF FULL AUTO, D(2), ARMS MODE 1 ON THE THREE AXES
+3 AND IS TAKEN.
+3
+         ROUTINE
+APFAP    0'0                FULL AUTO'S PRESS
+         SRBANK'1
+         ENTSR'011
+         ENTAL'D+1
+         JPALZ'A4FAX
+         ENTALK'1
+         STRAL'PARM
+         STRAL'RARM
+         STRAL'ATARM
+         STRZ'D+1
+         SRBANK'P
+A4FAX    ENTSR'0
+         IJP'APFAP
+3*****
+3
+3 APFPE (APEXEC'S PITCH ENGAGE): AN ARM ENGAGES (PMODE = PARM, ALCAP = 0),
+3 BUT FULL AUTO'S WAITS FOR THE GUIDANCE (A4RDY), THE GLIDE SLOPE PRESSED IN
+3 4D IS ARMED BEHIND IT (G4GSA), AS IS THE GLIDE SLOPE 4D REPLACES. G4GSA
+3 LIVES WITH PMODE 1: ON THE LAST SEGMENT (G4WP = NWP), DS14 AND |BETAGS| AT
+3 MOST GSCBD, PMODE = 14.
+3
+         ROUTINE
+APFPE    0'0                PITCH ENGAGE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'PARM
+         JPALZ'A4PLV        NO ARM
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALNZ'A4PGS       NOT FULL AUTO
+         RJP'A4RDY
+         JPALZ'A4PLV        FULL AUTO WAITS FOR THE GUIDANCE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'PMODE        FULL AUTO FOR THE GLIDE SLOPE: ARMED BEHIND IT
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M14
+         JPALNZ'A4PENG
+         JP'A4PSET
+A4PGS    CMAL'A4M14
+         JPALNZ'A4PENG      ANOTHER MODE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALNZ'A4PENG      NOT IN 4D: THE GLIDE SLOPE ENGAGES
+         ENTALK'-1          IN 4D: ARMED BEHIND IT, 4D FLIES ON
+         SRBANK'1
+         ENTSR'011
+         STRAL'G4GSA
+         STRZ'PARM
+         JP'A4PLV
+         SRBANK'1
+A4PSET   ENTSR'011
+         ENTALK'-1
+         STRAL'G4GSA
+         SRBANK'1
+A4PENG   ENTSR'011
+         ENTAL'PARM         ENGAGE: A NEW MODE STARTS UNCAPTURED
+         STRAL'PMODE
+         STRZ'PARM
+         STRZ'ALCAP
+         SRBANK'1
+A4PLV    ENTSR'011          THE LATCH LIVES WITH THE 4D MODE
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALZ'A4PIN
+         SRBANK'1
+         ENTSR'011
+         STRZ'G4GSA         NOT IN 4D: CLEARED
+         SRBANK'P
+         ENTSR'0
+         IJP'APFPE
+         SRBANK'1
+A4PIN    ENTSR'011
+         ENTAL'G4GSA
+         JPALZ'A4POUT
+         ENTAL'G4WP         THE LAST SEGMENT
+         CMAL'NWP
+         JPALNZ'A4POUT
+         ENTAL'DS14         A VALID ELEVATION
+         JPALZ'A4POUT
+         ENTAL'BETAGS       WITHIN PAMLS'S CAPTURE BAND
+         JPALP'A4PAB
+         CPAL
+         SRBANK'P
+A4PAB    ENTSR'0
+         STRAL'A4T
+         SRBANK'1
+         ENTSR'011
+         ENTAL'GSCBD
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4T
+         JPALNG'A4POUT      OUTSIDE THE BAND
+         ENTALK'14          4D TO THE GLIDE SLOPE
+         SRBANK'1
+         ENTSR'011
+         STRAL'PMODE
+         STRZ'G4GSA
+         SRBANK'P
+A4POUT   ENTSR'0
+         IJP'APFPE
+3*****
+3
+3 APFRE (APEXEC'S ROLL ENGAGE): RMODE = RARM, BUT FULL AUTO'S WAITS FOR THE
+3 GUIDANCE.
+3
+         ROUTINE
+APFRE    0'0                ROLL ENGAGE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'RARM
+         JPALZ'A4ROUT       NO ARM
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALNZ'A4RENG
+         RJP'A4RDY
+         JPALZ'A4ROUT       FULL AUTO WAITS FOR THE GUIDANCE
+         SRBANK'1
+A4RENG   ENTSR'011
+         ENTAL'RARM
+         STRAL'RMODE
+         STRZ'RARM
+         SRBANK'P
+A4ROUT   ENTSR'0
+         IJP'APFRE
+3*****
+3
+3 APFSE (APEXEC'S ARMED SPEED MODE): OUT AL NOT 0 WHEN IT ENGAGED ONE.
+3 ATENG = ATARM; FULL AUTO'S WAITS FOR AN AXIS IN 4D AND ENGAGES IAS SELECT
+3 (4), WHOSE ASDSP AP4DSP SETS.
+3
+         ROUTINE
+APFSE    0'0                THE ARMED SPEED MODE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'ATARM
+         JPALZ'A4SNO        NO ARM
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALNZ'A4SARM
+         RJP'A4AXIS
+         JPALZ'A4SNO        FULL AUTO WAITS FOR AN AXIS IN 4D
+         ENTALK'4
+         SRBANK'1
+         ENTSR'011
+         JP'A4SSET
+         SRBANK'1
+A4SARM   ENTSR'011
+         ENTAL'ATARM
+A4SSET   STRAL'ATENG
+         STRZ'ATARM
+         ENTALK'-1
+         SRBANK'P
+         ENTSR'0
+         IJP'APFSE
+         SRBANK'P
+A4SNO    ENTSR'0
+         ENTALK'0
+         IJP'APFSE
+3
+3 A4RDY: AL NOT 0 WHEN THE GUIDANCE IS VALID: WPVAL SET, WPERR 0, G4WP NOT
+3 0 (G4DBEG ON A SEGMENT), DRFLG CLEAR (A NAVAID'S FIX).
+3
+A4RDY    0'0
+         SRBANK'1
+         ENTSR'011
+         ENTAL'WPVAL
+         JPALZ'A4NRDY
+         ENTAL'WPERR
+         JPALNZ'A4NRDY
+         ENTAL'G4WP
+         JPALZ'A4NRDY
+         ENTAL'DRFLG
+         JPALNZ'A4NRDY
+         ENTALK'-1
+         SRBANK'P
+         ENTSR'0
+         IJP'A4RDY
+         SRBANK'P
+A4NRDY   ENTSR'0
+         ENTALK'0
+         IJP'A4RDY
+3
+3 A4AXIS: AL NOT 0 WHEN PMODE OR RMODE IS 1 (AN AXIS IN 4D).
+3
+A4AXIS   0'0
+         SRBANK'1
+         ENTSR'011
+         ENTAL'PMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALZ'A4AXY
+         SRBANK'1
+         ENTSR'011
+         ENTAL'RMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'A4M1
+         JPALZ'A4AXY
+         ENTALK'0
+         IJP'A4AXIS
+A4AXY    ENTALK'-1
+         IJP'A4AXIS
+A4LIMP   CON'LIMIT          LIMIT, IN BANK 1
+A4SCP    CON'SINCOS         SINCOS, IN BANK 1
+A4GAMP   CON'VPGAMC         THE FPA LAWS' FLIGHT-PATH ANGLE, IN BANK 1
+A4FPAP   CON'VPFPA          THE FPA LAW, IN BANK 1
+A4M1     CON'1              FULL AUTO, MODE 1
+A4M4     CON'4              IAS SELECT
+A4M14    CON'14             THE GLIDE SLOPE
+A4H200   CON'800            200 FT AT 4 PER FT
+A4Y2K    CON'2000           2000 FT AT 1 PER FT
+A4R200   CON'12800          200 FT/S AT 64 PER FT/S
+A4D180   CON'64800          180 DEG AT 360 PER DEG
+A4DM18   CON'-64800
+A4D360   CON'129600         360 DEG
+3
+3 THE WORK WORDS: A4P, A 36-BIT PRODUCT FOR SUBA, AT AN EVEN ADDRESS.
+3
+         ORG'07760
+A4P      RES'2
+A4T      RES'1
+A4T2     RES'1
+A4S      RES'1
+A4C      RES'1
+3*****

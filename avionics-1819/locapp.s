@@ -1,0 +1,336 @@
+3*****
+3
+3 RMLS, LOCT AND DECRAB: THE LATERAL MLS MODE (RMODE 14), ITS TRACK LAW AND THE
+3 DECRAB, AVIONICS-FIXED/LOCAPP.HPP, DOCS/APPROACH.MD; AND APLOC, APEXEC'S ARM
+3 AND ENGAGE OF THE MODE. IN BANK 5 FROM 06200: THE STL CELLS AND THE BANK-1
+3 CONSTANTS THROUGH SR (SRBANK'1, ENTSR'011), SR OFF FOR THE CONSTANTS, THE
+3 WORK WORDS, THE CALLS AND THE RETURNS. STLEXC AND APEXEC CALL THEM WITH IRJP
+3 THROUGH ADDRESS WORDS; LIMIT AND LATINT (BANK 1) THROUGH LCLIMP, LCLATP.
+3 "LATINT ... IS CALLED BY LOCT, WHICH IN TURN IS CALLED BY RMLS" (FIG. 2.3).
+3
+         BANK'5
+         ORG'06200
+         ROUTINE
+RMLS     0'0                LATERAL MLS MODE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'NAVIN        THE DEVIATION: THE NAVIGATION ESTIMATE
+         JPALZ'RMAZ
+         ENTAL'YNAV
+         STRAL'LCDEV
+         ENTALK'-1
+         STRAL'LCVLD
+         STRAL'HORNAV
+         JP'RMENG
+RMAZ     STRZ'HORNAV        ELSE THE AZIMUTH AT THE DME RANGE
+         ENTAL'MLSOK
+         JPALNZ'RMAZV
+         STRZ'LCVLD         NO SOURCE: NOT VALID, LCDEV HELD
+         JP'RMENG
+RMAZV    ENTAL'DMMLS        LCDEV = YMAZ + DMMLS TANAZ/65536
+         MULAL'TANAZ
+         SRBANK'P
+         ENTSR'0
+         DIVAL'RM65K
+         SRBANK'1
+         ENTSR'011
+         ADDAL'YMAZ
+         STRAL'LCDEV
+         ENTALK'-1
+         STRAL'LCVLD
+RMENG    ENTAL'APEN
+         JPALZ'RMNOT        NOT ENGAGED
+         ENTAL'RMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'RM14
+         JPALZ'RMTRK
+         SRBANK'1
+RMNOT    ENTSR'011          NOT ENGAGED: INTEGRATOR AND DECRAB CLEARED
+         STRZ'DCRAB
+         STRZ'ZG5
+         STRZ'DZG5
+         ENTAL'APEN
+         JPALNZ'RMARM
+         STRZ'LCPFG
+         JP'RMOUT
+RMARM    ENTAL'LCARM        ARMED: C9'S INTERCEPT TEST
+         JPALZ'RMOUT
+         ENTAL'LCVLD
+         JPALZ'RMOUT
+         ENTAL'LCDEV        THE CLOSING RATE: -YDNAV RIGHT OF THE LINE
+         JPALP'RMRGT
+         ENTAL'YDNAV
+         JP'RMCLS
+RMRGT    ENTAL'YDNAV
+         CPAL
+         SRBANK'P
+RMCLS    ENTSR'0
+         ENTAU'RM6400       100 FT/S
+         IRJP'LCLIMP
+         STRAL'RMC
+         ENTALK'5           THE REACH: 20 FT
+         STRAL'RMRCH
+         ENTAL'RMC
+         JPALNG'RMTEST      OPENING: THE BAND ONLY
+         JPALZ'RMTEST
+         MULAL'RMC          + C**2/4096/94 (FT) + C/128 (2 S X C)
+         RSHA'12
+         DIVAL'RM94
+         STRAL'RMT
+         ENTAL'RMC
+         RSHAL'7
+         STRAL'RMT2
+         ENTAL'RMRCH
+         ADDAL'RMT
+         ADDAL'RMT2
+         STRAL'RMRCH
+         SRBANK'1
+RMTEST   ENTSR'011
+         ENTAL'LCDEV        CAPTURED WHEN /LCDEV/ .LE. THE REACH
+         JPALP'RMABS
+         CPAL
+         SRBANK'P
+RMABS    ENTSR'0
+         STRAL'RMT
+         ENTAL'RMRCH
+         CMAL'RMT
+         JPALNG'RMOUTP      OUTSIDE THE REACH
+         SRBANK'1
+         ENTSR'011
+         ENTALK'-1          CAPTURED: APEXEC ENGAGES RMODE 14
+         STRAL'LCPFG
+         STRZ'LCARM
+         SRBANK'P
+         ENTSR'0
+RMOUTP   IJP'RMLS
+RMTRK    RJP'LOCT           ENGAGED: THE TRACK
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HCG          THE DECRAB PHASE AT HCG + Z .LE. HDCRB
+         ADDAL'Z
+         SRBANK'P
+         ENTSR'0
+         STRAL'RMT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HDCRB
+         SRBANK'P
+         ENTSR'0
+         CMAL'RMT
+         JPALNG'RMDCB
+         SRBANK'1
+         ENTSR'011
+         ENTALK'-1
+         STRAL'DCRAB
+         SRBANK'1
+RMDCB    ENTSR'011
+         ENTAL'DCRAB
+         JPALNZ'RMDEC
+         STRZ'DLRAP         NO DECRAB: NO RUDDER TERM
+         JP'RMOUT
+         SRBANK'P
+RMDEC    ENTSR'0
+         RJP'DECRAB
+         IJP'RMLS
+         SRBANK'P
+RMOUT    ENTSR'0
+         IJP'RMLS
+3*****
+3
+3 LOCT: PHICOM = -KLCY LIMIT(LCDEV, 1000 FT)/1000 - KLCYD LIMIT(YDNAV,
+3 50 FT/S)/1000; LATINT WITH AL = -LATD1 LIMIT(LCDEV)/1000, THE INTEGRATOR'S
+3 INCREMENT; THEN THE BANK LIMIT, LCPHL AT HCG + Z .LE. HLCPL, ELSE PHHDL.
+3 NOT VALID: WINGS LEVEL, THE INTEGRATOR STOPPED.
+3
+         ROUTINE
+LOCT     0'0                LOCALIZER/AZIMUTH TRACK
+         SRBANK'1
+         ENTSR'011
+         ENTAL'LCVLD
+         JPALNZ'LTVAL
+         STRZ'PHICOM        NOT VALID: WINGS LEVEL
+         STRZ'DZG5
+         SRBANK'P
+         ENTSR'0
+         IJP'LOCT
+         SRBANK'1
+LTVAL    ENTSR'011
+         ENTAL'LCDEV
+         SRBANK'P
+         ENTSR'0
+         ENTAU'LC250        1000 FT
+         IRJP'LCLIMP
+         STRAL'LCE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'YDNAV
+         SRBANK'P
+         ENTSR'0
+         ENTAU'LC3200       50 FT/S
+         IRJP'LCLIMP
+         STRAL'LCR
+         ENTAL'LCE          THE DEVIATION TERM
+         SRBANK'1
+         ENTSR'011
+         MULAL'KLCY
+         DIVAL'D1000
+         CPAL
+         SRBANK'P
+         ENTSR'0
+         STRAL'LCT
+         ENTAL'LCR          THE RATE TERM
+         SRBANK'1
+         ENTSR'011
+         MULAL'KLCYD
+         DIVAL'D1000
+         SRBANK'P
+         ENTSR'0
+         STRAL'LCT2
+         ENTAL'LCT
+         SUBAL'LCT2
+         SRBANK'1
+         ENTSR'011
+         STRAL'PHICOM
+         SRBANK'P
+         ENTSR'0
+         ENTAL'LCE          THE INTEGRAL: LATINT WITH ITS INCREMENT IN AL
+         SRBANK'1
+         ENTSR'011
+         MULAL'LATD1
+         DIVAL'D1000
+         CPAL
+         SRBANK'P
+         ENTSR'0
+         IRJP'LCLATP
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HCG          THE BANK LIMIT
+         ADDAL'Z
+         SRBANK'P
+         ENTSR'0
+         STRAL'LCT
+         SRBANK'1
+         ENTSR'011
+         ENTAL'HLCPL
+         SRBANK'P
+         ENTSR'0
+         CMAL'LCT
+         JPALNG'LTHIGH
+         SRBANK'1
+         ENTSR'011
+         ENTAU'LCPHL        LOW: 5 DEG
+         JP'LTLIM
+         SRBANK'1
+LTHIGH   ENTSR'011
+         ENTAU'PHHDL
+LTLIM    ENTAL'PHICOM
+         SRBANK'P
+         ENTSR'0
+         IRJP'LCLIMP
+         SRBANK'1
+         ENTSR'011
+         STRAL'PHICOM
+         SRBANK'P
+         ENTSR'0
+         IJP'LOCT
+3*****
+3
+3 DECRAB: DLRAP = KRDCB LIMIT(RWHDG - PSIA THE SHORT WAY ROUND, 15 DEG)/1000,
+3 THE RUDDER (NOSE RIGHT) TO THE RUNWAY HEADING; HDGLAW'S WRAP (LATERAL.S).
+3
+         ROUTINE
+DECRAB   0'0                DECRAB
+         SRBANK'1
+         ENTSR'011
+         ENTAL'RWHDG
+         SUBAL'PSIA
+         CMAL'LTHALF
+         JPALP'DCSUB        180 DEG OR MORE: THE OTHER WAY ROUND
+         CMAL'LTMHLF
+         JPALP'DCERR        -180 DEG OR MORE: AS IT IS
+         ADDAL'LTTURN
+         JP'DCERR
+DCSUB    SUBAL'LTTURN
+         SRBANK'P
+DCERR    ENTSR'0
+         ENTAU'DC5400       15 DEG
+         IRJP'LCLIMP
+         SRBANK'1
+         ENTSR'011
+         MULAL'KRDCB
+         DIVAL'D1000
+         STRAL'DLRAP
+         SRBANK'P
+         ENTSR'0
+         IJP'DECRAB
+3*****
+3
+3 APLOC: APEXEC'S ARM AND ENGAGE OF THE LATERAL MLS MODE (DOCS/APPROACH.MD).
+3 THE GO-AROUND (RMODE 16) AND A LATERAL PRESS (RARM) CLEAR LCARM AND LCPFG,
+3 BUT FULL AUTO'S (RARM 1): THE 4D LATERAL MODE FLIES UNTIL RMLS CAPTURES;
+3 THE MLS BUTTON'S PITCH ARM (PARM 14) ARMS IT; RMLS'S CAPTURE (LCPFG)
+3 ENGAGES RMODE 14.
+3
+         ROUTINE
+APLOC    0'0                LATERAL MLS ARM AND ENGAGE
+         SRBANK'1
+         ENTSR'011
+         ENTAL'RMODE
+         SRBANK'P
+         ENTSR'0
+         CMAL'RM16
+         JPALZ'ALCLR        THE GO-AROUND
+         SRBANK'1
+         ENTSR'011
+         ENTAL'RARM
+         JPALZ'ALARM        NO LATERAL PRESS
+         SRBANK'P
+         ENTSR'0
+         CMAL'RM1           FULL AUTO'S: 4D FLIES TO THE CAPTURE
+         JPALZ'ALKEEP
+         SRBANK'1
+ALCLR    ENTSR'011
+         STRZ'LCARM
+         STRZ'LCPFG
+         SRBANK'1
+ALKEEP   ENTSR'011
+ALARM    ENTAL'PARM         THE MLS BUTTON: ARMED, UNCAPTURED
+         SRBANK'P
+         ENTSR'0
+         CMAL'RM14
+         JPALNZ'ALENG
+         SRBANK'1
+         ENTSR'011
+         ENTALK'-1
+         STRAL'LCARM
+         STRZ'LCPFG
+         SRBANK'1
+ALENG    ENTSR'011
+         ENTAL'LCPFG        CAPTURED: RMODE 14
+         JPALZ'ALOUT
+         ENTALK'14
+         STRAL'RMODE
+         SRBANK'P
+ALOUT    ENTSR'0
+         IJP'APLOC
+LCLIMP   CON'LIMIT          LIMIT, IN BANK 1
+LCLATP   CON'LATINT         LATINT, IN BANK 1
+RM1      CON'1              FULL AUTO
+RM14     CON'14             THE LATERAL MLS MODE
+RM16     CON'16             THE GO-AROUND
+RM94     CON'94             2 G TAN(20 DEG) X 4096/16 (COUNTS)
+RM6400   CON'6400           100 FT/S AT 64 PER FT/S
+RM65K    CON'65536          TANAZ'S 2**16
+LC250    CON'250            1000 FT AT 1/4 PER FT
+LC3200   CON'3200           50 FT/S AT 64 PER FT/S
+DC5400   CON'5400           15 DEG AT 360 PER DEG
+LCE      RES'1
+LCR      RES'1
+LCT      RES'1
+LCT2     RES'1
+RMC      RES'1
+RMRCH    RES'1
+RMT      RES'1
+RMT2     RES'1
+3*****

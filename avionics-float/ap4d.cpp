@@ -1,0 +1,138 @@
+#include "avionics-float/ap4d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "avionics-float/block.hpp"
+
+namespace sharp::avionics_float {
+
+namespace {
+
+namespace cell = stl;
+using fourd::kFullAuto;
+
+// The error limits that keep the fixed form's products in the word (avionics-fixed/ap4d.hpp).
+constexpr double kCrossTrackLimit = 2000;  // ft
+constexpr double kCrossRateLimit = 200;    // ft/s
+constexpr double kHeightLimit = 200;       // ft
+constexpr double kLowestSpeed = 40;        // ft/s: the FPA law's (vertical.cpp)
+constexpr int kWaypoints = 30;
+
+bool autopilot(FloatBlock c) { return at(c, cell::IAPEN) != 0; }
+
+double half_turn(double deg) {
+  if (deg > 180) return deg - 360;
+  if (deg < -180) return deg + 360;
+  return deg;
+}
+
+// The guidance is valid: a trajectory without a fault, G4DBEG on a segment, a navaid fix.
+bool ready(FloatBlock c) {
+  return at(c, cell::IWPVAL) != 0 && at(c, cell::IWPERR) == 0 && at(c, cell::IG4WP) != 0 && at(c, cell::IDRFLG) == 0;
+}
+
+// The glide slope can take over from 4D: the last segment, a valid elevation within the band.
+bool glideslope_ready(FloatBlock c) {
+  return at(c, cell::IG4WP) == at(c, cell::INWP) && at(c, cell::IDS14) != 0 &&
+         std::abs(at(c, cell::IBTAGS)) <= at(c, cell::IGSCBD);
+}
+
+}  // namespace
+
+void ap4dlt(FloatBlock c) {
+  if (!autopilot(c) || at(c, cell::IRMODE) != kFullAuto) return;
+  const double course = half_turn(at(c, cell::IG4PSR)) / kDegPerRad;
+  // V_g sin(track - course), the velocity across the reference course.
+  const double rate = at(c, cell::IYDNAV) * std::cos(course) - at(c, cell::IXDNAV) * std::sin(course);
+  at(c, cell::IG4EYD) = rate;
+  const double bank = at(c, cell::IG4PHR) - at(c, cell::IKG4Y) * limited(at(c, cell::IG4EY), kCrossTrackLimit) -
+                      at(c, cell::IKG4YD) * limited(rate, kCrossRateLimit);
+  at(c, cell::IPHCOM) = limited(bank, at(c, cell::IPHHDL));
+}
+
+void ap4dvt(FloatBlock c) {
+  const double speed = std::max(at(c, cell::IVGND), kLowestSpeed);
+  const double gamma = at(c, cell::IHDTCM) / speed * kDegPerRad;
+  if (!autopilot(c) || at(c, cell::IPMODE) != kFullAuto) {
+    at(c, cell::IG4GC) = gamma;
+    at(c, cell::IG4THR) = at(c, cell::IVPCMD);
+    at(c, cell::IG4INT) = 0;
+    return;
+  }
+  const double correction =
+      limited(at(c, cell::IKG4H) * limited(at(c, cell::IG4EH), kHeightLimit) / speed * kDegPerRad, at(c, cell::IG4GLM));
+  const int segment = std::clamp(static_cast<int>(at(c, cell::IG4WP)), 1, kWaypoints);
+  const double target = element(c, cell::IWPGI, segment) - correction;
+  double& command = at(c, cell::IG4GC);
+  command += limited(target - command, at(c, cell::IFPARL) * kFrameSeconds);
+  // FPASEL's law (vertical.cpp's fpa_law), its integral summed here.
+  const double error = command - gamma;
+  const double limit = at(c, cell::ITHCML);
+  at(c, cell::ITHCOM) = limited(error * at(c, cell::IKGAMA) + at(c, cell::IG4THR) + at(c, cell::IG4INT), limit);
+  at(c, cell::IG4INT) = limited(at(c, cell::IG4INT) + error * at(c, cell::IGAMAI), limit);
+}
+
+void ap4dsp(FloatBlock c) {
+  constexpr double kIasSelect = 4;
+  if (!autopilot(c) || at(c, cell::IATENG) != kIasSelect) return;
+  if (at(c, cell::IPMODE) != kFullAuto && at(c, cell::IRMODE) != kFullAuto) return;
+  at(c, cell::IASDSP) = at(c, cell::IG4VC);
+}
+
+namespace fourd {
+
+void take_press(FloatBlock c) {
+  double& button = element(c, cell::ID, static_cast<int>(kFullAuto) + 1);
+  if (button == 0) return;
+  at(c, cell::IPARM) = kFullAuto;
+  at(c, cell::IRARM) = kFullAuto;
+  at(c, cell::IATARM) = kFullAuto;
+  button = 0;
+}
+
+void pitch_engage(FloatBlock c, double glideslope) {
+  double& arm = at(c, cell::IPARM);
+  double& mode = at(c, cell::IPMODE);
+  double& behind = at(c, cell::IG4GSA);
+  if (arm != 0 && (arm != kFullAuto || ready(c))) {
+    if (arm == glideslope && mode == kFullAuto) {
+      behind = kSet;
+    } else {
+      if (arm == kFullAuto && mode == glideslope) behind = kSet;
+      mode = arm;
+      at(c, cell::IALCAP) = 0;
+    }
+    arm = 0;
+  }
+  if (mode != kFullAuto) {
+    behind = 0;
+  } else if (behind != 0 && glideslope_ready(c)) {
+    mode = glideslope;
+    behind = 0;
+  }
+}
+
+void roll_engage(FloatBlock c) {
+  double& arm = at(c, cell::IRARM);
+  if (arm == 0 || (arm == kFullAuto && !ready(c))) return;
+  at(c, cell::IRMODE) = arm;
+  arm = 0;
+}
+
+bool speed_engage(FloatBlock c, double select) {
+  double& arm = at(c, cell::IATARM);
+  if (arm == 0) return false;
+  if (arm == kFullAuto) {
+    if (at(c, cell::IPMODE) != kFullAuto && at(c, cell::IRMODE) != kFullAuto) return false;
+    at(c, cell::IATENG) = select;
+  } else {
+    at(c, cell::IATENG) = arm;
+  }
+  arm = 0;
+  return true;
+}
+
+}  // namespace fourd
+
+}  // namespace sharp::avionics_float

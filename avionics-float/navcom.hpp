@@ -1,0 +1,14 @@
+#pragma once
+// AUTONV, FRMTO, MODOFF and NAVOFF in float form: avionics-fixed/navcom.hpp's logic in physical units
+// (deg, frames).
+
+#include "harness/routine.hpp"
+
+namespace sharp::avionics_float {
+
+void autonv(harness::FloatBlock c);
+void frmto(harness::FloatBlock c);
+void modoff(harness::FloatBlock c);
+void navoff(harness::FloatBlock c);
+
+}  // namespace sharp::avionics_float

@@ -1,0 +1,118 @@
+// Issue 8's full-automatic flight (docs/ap4d.md, "The full-auto flight"): examples/guidance/
+// full-auto-tacan.toml, from the report's Example 4 state in the TACAN region, FULL AUTO pressed in
+// the thirtieth cycle after the MLS button in the tenth, to touchdown in all three forms: the 4D modes engage on every axis, the guidance follows the
+// trajectory, the glide slope and the lateral MLS mode take over on the final, the flare lands in the
+// zone below 5 ft/s, and the fixed form and the listing fly to the bit.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include "avionics-fixed/ap4d.hpp"
+#include "avionics-fixed/modes.hpp"
+#include "avionics-fixed/program.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "harness/run.hpp"
+#include "harness/scenario.hpp"
+
+using namespace sharp;
+using namespace sharp::harness;
+namespace cell = sharp::stl;
+namespace mode = sharp::avionics_fixed::mode;
+
+namespace {
+
+// docs/approach.md's touchdown zone (the threshold to 600 ft past it) and the issue's sink rate.
+constexpr double kZoneStartFt = 0, kZoneEndFt = 600, kSinkLimitFps = 5;
+
+std::size_t column(const RunResult& r, int cell_number) {
+  const auto it = std::find(r.cells.begin(), r.cells.end(), cell_number);
+  REQUIRE(it != r.cells.end());
+  return static_cast<std::size_t>(it - r.cells.begin());
+}
+
+const ConfigRun& config(const RunResult& r, const std::string& name) {
+  const auto it = std::find_if(r.configs.begin(), r.configs.end(), [&](const ConfigRun& c) { return c.name == name; });
+  REQUIRE(it != r.configs.end());
+  return *it;
+}
+
+std::size_t first_frame(const RunResult& r, const ConfigRun& c, int cell_number, double value, std::size_t from = 0) {
+  const std::size_t j = column(r, cell_number), n = r.cells.size();
+  for (std::size_t k = from; k < c.frames; ++k)
+    if (c.at(k, j, n) == value) return k;
+  return c.frames;
+}
+
+// The largest |cell| over [from, to).
+double largest(const RunResult& r, const ConfigRun& c, int cell_number, std::size_t from, std::size_t to) {
+  const std::size_t j = column(r, cell_number), n = r.cells.size();
+  double worst = 0;
+  for (std::size_t k = from; k < std::min(to, c.frames); ++k) worst = std::max(worst, std::abs(c.at(k, j, n)));
+  return worst;
+}
+
+// G4DBEG's errors once engaged (from 30 s after it, to the approach modes' take-over). Regression
+// bounds of the present flight, not the tracking a 4D system needs: in the TACAN region the
+// navigation estimate is 100-400 ft off and the 4D laws follow it (docs/ap4d.md, "The full-auto
+// flight"); 406 ft and 539 ft are flown.
+struct Bounds {
+  double cross_ft, height_ft;
+};
+
+void lands(const std::string& example, Bounds bounds) {
+  const Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/" + example);
+  const RunResult r = run(stoland::program(), s);
+  const ConfigRun& fixed = config(r, "fixed");
+  const ConfigRun& emulated = config(r, "1819");
+  REQUIRE(fixed.frames == emulated.frames);
+  CHECK(fixed.bits == emulated.bits);
+  CHECK(fixed.trajectory == emulated.trajectory);
+  for (const ConfigRun& c : r.configs) {
+    INFO(example << ", " << c.name);
+    // FULL AUTO engages 4D on both axes once WPINTZ and G4DBEG are valid, in the press's frames.
+    const std::size_t pitch_4d = first_frame(r, c, cell::IPMODE.number, avionics_fixed::fourd::kFullAuto);
+    const std::size_t roll_4d = first_frame(r, c, cell::IRMODE.number, avionics_fixed::fourd::kFullAuto);
+    CHECK(pitch_4d < 40);
+    CHECK(roll_4d < 40);
+    // (The MLS button's press engaged the glide slope before; 4D replaced it and keeps it armed.)
+    // Then the glide slope, the lateral MLS mode and the flare take over, in that order or with the
+    // lateral first, and the flight lands.
+    const std::size_t glideslope = first_frame(r, c, cell::IPMODE.number, mode::kGlideslope, pitch_4d);
+    const std::size_t lateral = first_frame(r, c, cell::IRMODE.number, mode::kLateralMls, roll_4d);
+    const std::size_t flare = first_frame(r, c, cell::IPMODE.number, mode::kFlare, pitch_4d);
+    CHECK(glideslope < flare);
+    CHECK(lateral < flare);
+    REQUIRE(flare < c.frames);
+    const double cross = largest(r, c, cell::IG4EY.number, pitch_4d + 600, std::min(glideslope, lateral));
+    const double height = largest(r, c, cell::IG4EH.number, pitch_4d + 600, glideslope);
+    UNSCOPED_INFO(fmt::format("{} {}: 4D from {:.2f} s, glide slope {:.2f} s, lateral MLS {:.2f} s, flare {:.2f} s; "
+                              "largest cross-track {:.1f} ft, height {:.1f} ft; touchdown x {:.1f} ft, y {:.1f} ft, "
+                              "sink {:.2f} ft/s at {:.2f} s",
+                              example, c.name, static_cast<double>(pitch_4d) * r.frame_s,
+                              static_cast<double>(glideslope) * r.frame_s, static_cast<double>(lateral) * r.frame_s,
+                              static_cast<double>(flare) * r.frame_s, cross, height, c.touchdown.x_ft, c.touchdown.y_ft,
+                              c.touchdown.sink_rate_fps, c.touchdown.time_s));
+    CHECK(cross < bounds.cross_ft);
+    CHECK(height < bounds.height_ft);
+    REQUIRE(c.touchdown.occurred);
+    CHECK(c.touchdown.x_ft >= kZoneStartFt);
+    CHECK(c.touchdown.x_ft <= kZoneEndFt);
+    CHECK(std::abs(c.touchdown.y_ft) < 30);
+    // The fixed forms are stopped by INPUT's cut-off IZ while they float a few tenths of a foot above
+    // the runway, still rising (docs/ap4d.md, "The full-auto flight"): no sink at the stop.
+    CHECK(c.touchdown.sink_rate_fps > -1);
+    CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);
+  }
+  const ConfigRun& floating = config(r, "float");
+  CHECK(std::abs(floating.touchdown.x_ft - fixed.touchdown.x_ft) < 75);
+  CHECK(std::abs(floating.touchdown.time_s - fixed.touchdown.time_s) < 1);
+}
+
+}  // namespace
+
+TEST_CASE("full auto from the Example 4 TACAN-region state lands in every form", "[full-auto]") {
+  lands("full-auto-tacan.toml", {500, 650});
+}
