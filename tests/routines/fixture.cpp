@@ -2,7 +2,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "asm/assembler.hpp"
+#include "harness/avionics.hpp"
 
 namespace sharp::routines_test {
 
@@ -12,24 +12,13 @@ const common::CommonBlock& table() { return *program().block; }
 
 bool covered(int cell) { return table().covering(cell) != nullptr; }
 
-image::Image assemble() {
-  assembler::Options options;
-  std::vector<std::filesystem::path> files;
-  for (const harness::Source& s : program().listing_sources) {
-    options.memory_files[s.name] = s.text;
-    files.emplace_back(s.name);
-  }
-  for (const harness::Source& s : program().includes) options.memory_files[s.name] = s.text;
-  return assembler::assemble(files, options).image;
-}
-
 }  // namespace
 
 const harness::Program& program() { return stoland::program(); }
 
 const image::Image& assembled() {
-  static const image::Image program_image = assemble();
-  return program_image;
+  static const std::shared_ptr<const harness::EmulatedProgram> assembled_program = harness::assemble(program());
+  return assembled_program->image;
 }
 
 word::Word& word_of(Block& block, int cell) { return block[static_cast<std::size_t>(cell) - 1]; }

@@ -45,7 +45,7 @@ constexpr bool borrows(std::uint64_t a, std::uint64_t b) { return a < b; }
 
 }  // namespace
 
-template <bool kInstrumented>
+template <Machine::Instrumentation kLevel>
 Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::uint64_t limit_ref) {
   std::uint32_t* const mem = mem_.data();
   Decoded* const dec = dec_.data();
@@ -58,16 +58,19 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
   std::uint64_t ring_next = history_next_;
   const bool watch_reads = read_watches_ != 0;
   const bool tracing = trace_ != nullptr;
-  // The profile counts into locals while execution stays in one routine.
-  const bool profiling = profiling_;
+  // The profile marks where execution entered the routine it is in, and charges the routine the
+  // instructions and time since the mark when execution leaves it: one compare an instruction.
+  constexpr bool kFull = kLevel == Instrumentation::full;
+  const bool profiling = kLevel == Instrumentation::profile || (kFull && profiling_);
   std::uint16_t profiled = kNoRoutine;
-  std::uint64_t profiled_instructions = 0;
-  std::uint64_t profiled_ref_us = 0;
-  const auto flush_profile = [&] {
+  std::uint64_t mark_left = 0;
+  std::uint64_t mark_ref = 0;
+  const auto charge_profile = [&](std::uint64_t to_left, std::uint64_t to_ref) {
     RoutineStats& r = routines_[profiled];
-    r.instructions += profiled_instructions;
-    r.ref_us += profiled_ref_us;
-    profiled_instructions = profiled_ref_us = 0;
+    r.instructions += mark_left - to_left;
+    r.ref_us += to_ref - mark_ref;
+    mark_left = to_left;
+    mark_ref = to_ref;
   };
 
   std::uint32_t p = p_;
@@ -78,6 +81,8 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
   const std::uint64_t budget = end_instructions > start ? std::min(end_instructions - start, kMost) : 0;
   std::uint64_t left = budget;
   std::uint64_t ref = ref_us_;
+  mark_left = left;
+  mark_ref = ref;
   // The last compare as `left` + 1 when it executed (0: none; budget + 1: the instruction just before
   // this pass), so the instruction right after it sees compare_left == left + 2.
   std::uint64_t compare_left = compare_at_ == start ? budget + 1 : 0;
@@ -97,7 +102,7 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
   std::uint32_t fault_operand = 0;
 
   const auto save = [&] {
-    if (profiling) flush_profile();
+    if (profiling) charge_profile(left, ref);
     p_ = p;
     acc_ = acc;
     instructions_ = start + (budget - left);
@@ -165,7 +170,7 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
     ref += d.ref_us;
     std::uint32_t next = p + 1;
     std::uint32_t instruction_bits = 0;
-    if constexpr (kInstrumented) instruction_bits = mem[p];
+    if constexpr (kFull) instruction_bits = mem[p];
 
     std::uint32_t ea = 0;
     if (d.flags & kMemory) {
@@ -177,7 +182,7 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
         fault_operand = ea;
         goto fault_in_instruction;
       }
-      if constexpr (kInstrumented) {
+      if constexpr (kFull) {
         if (watch_reads && (attr[ea] & kAttrWatchRead) && reads_operand(d.op)) {
           on_attribute(ea, Access::read, mem[ea], p);
           stop_after(Exit::watchpoint);
@@ -204,7 +209,7 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
     const auto enter = [&](std::uint32_t entry) {
       if (!store(entry, next)) return false;
       if (!(dec[entry].flags & kEntry)) discover_routine(entry);
-      if constexpr (kInstrumented) {
+      if constexpr (kLevel != Instrumentation::none) {
         if (profiling) note_call(entry);
       }
       next = entry + 1;
@@ -456,16 +461,16 @@ Machine::Exit Machine::execute(const std::uint64_t end_instructions, const std::
         data_base = sr_bank_base(sr);
         break;
     }
-    if constexpr (kInstrumented) {
+    if constexpr (kFull) {
       if (keep_history) ring[ring_next++ & ring_mask] = {p, bits(instruction_bits), acc, b(), ref};
-      if (profiling) {
-        if (d.routine != profiled) [[unlikely]] {
-          flush_profile();
-          profiled = d.routine;
-        }
-        ++profiled_instructions;
-        profiled_ref_us += d.ref_us;
+    }
+    if constexpr (kLevel != Instrumentation::none) {
+      if (profiling && d.routine != profiled) [[unlikely]] {
+        charge_profile(left + 1, ref - d.ref_us);  // up to this instruction, which is d.routine's
+        profiled = d.routine;
       }
+    }
+    if constexpr (kFull) {
       if (tracing) [[unlikely]] write_trace({p, bits(instruction_bits), acc, b(), ref});
     }
     p = next;
@@ -483,13 +488,18 @@ fault_at_fetch:
   return Exit::fault;
 }
 
-bool Machine::instrumented() const {
-  return profiling_ || !history_.empty() || trace_ != nullptr || read_watches_ != 0;
+Machine::Instrumentation Machine::instrumentation() const {
+  if (!history_.empty() || trace_ != nullptr || read_watches_ != 0) return Instrumentation::full;
+  return profiling_ ? Instrumentation::profile : Instrumentation::none;
 }
 
 Machine::Exit Machine::dispatch(std::uint64_t end_instructions, std::uint64_t limit_ref) {
-  return instrumented() ? execute<true>(end_instructions, limit_ref)
-                        : execute<false>(end_instructions, limit_ref);
+  switch (instrumentation()) {
+    case Instrumentation::none: return execute<Instrumentation::none>(end_instructions, limit_ref);
+    case Instrumentation::profile: return execute<Instrumentation::profile>(end_instructions, limit_ref);
+    case Instrumentation::full: break;
+  }
+  return execute<Instrumentation::full>(end_instructions, limit_ref);
 }
 
 }  // namespace sharp::emu

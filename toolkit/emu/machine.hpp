@@ -251,11 +251,14 @@ class Machine {
     Stop last_stop = Stop::returned;
   };
 
-  template <bool kInstrumented>
+  // What the run loop observes besides executing: nothing, the routine profile alone (the harness's
+  // frames), or everything the console can ask for (history, trace, read watches, the profile).
+  enum class Instrumentation : std::uint8_t { none, profile, full };
+  template <Instrumentation kLevel>
   Exit execute(std::uint64_t end_instructions, std::uint64_t limit_ref);
   Exit dispatch(std::uint64_t end_instructions, std::uint64_t limit_ref);
   Exit step_over_breakpoint(std::uint64_t limit_ref);
-  bool instrumented() const;
+  Instrumentation instrumentation() const;
 
   // ---- run-loop services (slow paths, out of line)
   void redecode(std::uint32_t address);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <mutex>
 #include <set>
 
 #include <fmt/format.h>
@@ -47,23 +49,61 @@ void TimeStats::add(double us, std::uint64_t frame) {
   sum_us += us;
 }
 
-std::shared_ptr<const EmulatedProgram> assemble(const Program& program, const isa::MachineConfig& machine) {
+namespace {
+
+// What an assembled program depends on: the same sources on the same machine, over the same cell
+// addresses, give the same program.
+struct AssemblyKey {
+  isa::MachineConfig machine;
+  std::vector<Source> listing_sources;
+  std::vector<Source> includes;
+  std::vector<std::uint32_t> address;
+  bool operator==(const AssemblyKey&) const = default;
+};
+
+std::vector<std::uint32_t> cell_addresses(const common::CommonBlock& block) {
+  std::vector<std::uint32_t> address(block.size() + 1, 0);
+  for (const common::CellSpec& spec : block.cells())
+    for (int i = 0; i < spec.count; ++i)
+      address[static_cast<std::size_t>(spec.cell + i)] = spec.address + static_cast<std::uint32_t>(i);
+  return address;
+}
+
+std::shared_ptr<const EmulatedProgram> assemble_uncached(const AssemblyKey& key) {
   assembler::Options options;
-  options.machine = machine;
+  options.machine = key.machine;
   std::vector<std::filesystem::path> files;
-  for (const Source& s : program.listing_sources) {
+  for (const Source& s : key.listing_sources) {
     options.memory_files[s.name] = s.text;
     files.emplace_back(s.name);
   }
-  for (const Source& s : program.includes) options.memory_files[s.name] = s.text;
+  for (const Source& s : key.includes) options.memory_files[s.name] = s.text;
   auto result = std::make_shared<EmulatedProgram>();
-  result->machine = machine;
+  result->machine = key.machine;
   result->image = assembler::assemble(files, options).image;
-  result->address.assign(program.block->size() + 1, 0);
-  for (const common::CellSpec& spec : program.block->cells())
-    for (int i = 0; i < spec.count; ++i)
-      result->address[static_cast<std::size_t>(spec.cell + i)] = spec.address + static_cast<std::uint32_t>(i);
+  result->address = key.address;
   return result;
+}
+
+}  // namespace
+
+// Assembling the whole program takes milliseconds, a third of a 30 s flight's cost in the emulator,
+// and campaigns and benchmarks fly the same program again and again: the last few are kept.
+std::shared_ptr<const EmulatedProgram> assemble(const Program& program, const isa::MachineConfig& machine) {
+  constexpr std::size_t kKept = 4;
+  static std::mutex mutex;
+  static std::deque<std::pair<AssemblyKey, std::shared_ptr<const EmulatedProgram>>> kept;
+  AssemblyKey key{machine, program.listing_sources, program.includes, cell_addresses(*program.block)};
+  {
+    const std::lock_guard lock(mutex);
+    for (const auto& [k, p] : kept)
+      if (k == key) return p;
+  }
+  std::shared_ptr<const EmulatedProgram> assembled = assemble_uncached(key);  // throws before it is kept
+  const std::lock_guard lock(mutex);
+  kept.emplace_front(std::move(key), assembled);
+  if (kept.size() > kKept) kept.pop_back();
+  return assembled;
 }
 
 Avionics::Avionics(const Program& program, Configuration configuration, std::shared_ptr<const EmulatedProgram> emulated,

@@ -111,6 +111,7 @@ struct RoutineSpec {
 struct Source {
   std::string name;
   std::string text;
+  bool operator==(const Source&) const = default;
 };
 
 // An avionics program: its common block, its routines, and the executive's frame sequence

@@ -15,6 +15,7 @@ struct AddressRange {
   std::uint32_t first = 0;
   std::uint32_t last = 0;  // inclusive
   bool contains(std::uint32_t a) const { return a >= first && a <= last; }
+  bool operator==(const AddressRange&) const = default;
 };
 
 struct MachineConfig {
@@ -28,6 +29,7 @@ struct MachineConfig {
   double micros(const Instruction& in, unsigned k) const {
     return reference_micros(in, k) * (cycle_micros / kReferenceCycleMicros);
   }
+  bool operator==(const MachineConfig&) const = default;
 };
 
 }  // namespace sharp::isa
