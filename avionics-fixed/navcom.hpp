@@ -24,6 +24,12 @@
 // NAVOFF: at I.C. (MODE not > 0) or with the navigation switched off (NAVOF), the navigation state is
 // held reset: NAVIN cleared, so that COMFIL initialises on its next frame, and MODOFF's DRTM and MODOF
 // cleared.
+//
+// TESXAN, "test x against the antenna": the MLS elevation function SBLGSN takes, from the last fix's
+// XMLS against the EL2 antenna's XMEL. With the switch ELSW set and EL3 valid, once the fix is less than
+// ELMRG before the EL2 antenna (XMEL - XMLS < ELMRG), EL3: ELFN 3 and ELSEL, ELSVL, XELS, YELS, HELS =
+// E3MLS, E3VAL, XME3, YME3, HME3. Otherwise EL2: ELFN 2 and those five = ELMLS, ELVAL, XMEL, YMEL, HMEL
+// (SBLGSN holds the height when that EL2 is not valid either). ELSW clear is EL2 only.
 
 #include "avionics-fixed/conventions.hpp"
 #include "avionics-fixed/navigation.hpp"
@@ -36,10 +42,15 @@ inline constexpr fixed::Routine kAutonv{"AUTONV"};
 inline constexpr fixed::Routine kFrmto{"FRMTO"};
 inline constexpr fixed::Routine kModoff{"MODOFF"};
 inline constexpr fixed::Routine kNavoff{"NAVOFF"};
+inline constexpr fixed::Routine kTesxan{"TESXAN"};
 
 // The Mode Select Panel's navaid buttons (B-3: ID(n+1) is mode n).
 inline constexpr int kVorIlsMode = 13;
 inline constexpr int kTacanMode = 15;
+
+// TESXAN's ELFN: the elevation functions as B-2's noise switches number them (NOIS3 EL2, NOIS4 EL3).
+inline constexpr int kEl2Function = 2;
+inline constexpr int kEl3Function = 3;
 
 namespace detail {
 
@@ -69,6 +80,38 @@ int pilot_navaid(fixed::CellBlock stl) {
   if (!(NAVPS == Mode::template from_counts<kVorIlsMode>())) return -1;
   if (usable(cell::IILSOK)) return kIls;
   return usable(cell::IVOROK) ? kVorDme : -1;
+}
+
+// One elevation function's cells, as TESXAN hands them to SBLGSN.
+struct ElevationCells {
+  const decltype(stl::IELMLS)& angle;
+  const decltype(stl::IELVAL)& valid;
+  const decltype(stl::IXMEL)& x;
+  const decltype(stl::IYMEL)& y;
+  const decltype(stl::IHMEL)& h;
+};
+
+inline constexpr ElevationCells kEl2Cells{stl::IELMLS, stl::IELVAL, stl::IXMEL, stl::IYMEL, stl::IHMEL};
+inline constexpr ElevationCells kEl3Cells{stl::IE3MLS, stl::IE3VAL, stl::IXME3, stl::IYME3, stl::IHME3};
+inline constexpr ElevationCells kSelectedCells{stl::IELSEL, stl::IELSVL, stl::IXELS, stl::IYELS, stl::IHELS};
+
+template <fixed::policy P>
+void copy_elevation(fixed::CellBlock stl, const ElevationCells& from) {
+  fixed::bind<P>(kSelectedCells.angle, stl) = fixed::bind<P>(from.angle, stl).read();
+  fixed::bind<P>(kSelectedCells.valid, stl) = fixed::bind<P>(from.valid, stl).read();
+  fixed::bind<P>(kSelectedCells.x, stl) = fixed::bind<P>(from.x, stl).read();
+  fixed::bind<P>(kSelectedCells.y, stl) = fixed::bind<P>(from.y, stl).read();
+  fixed::bind<P>(kSelectedCells.h, stl) = fixed::bind<P>(from.h, stl).read();
+}
+
+// Whether TESXAN takes EL3: switched on, EL3 valid, and the last fix less than the margin before EL2.
+template <fixed::policy P>
+bool flare_elevation(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  if (fixed::bind<P>(cell::IELSW, stl) == 0_c || fixed::bind<P>(cell::IE3VAL, stl) == 0_c) return false;
+  const auto before = fixed::bind<P>(cell::IXMEL, stl) - fixed::bind<P>(cell::IXMLS, stl);
+  return before < fixed::bind<P>(cell::IELMRG, stl).read();
 }
 
 }  // namespace detail
@@ -151,9 +194,21 @@ void navoff(fixed::CellBlock stl) {
   fixed::bind<P>(cell::IMODOF, stl) = 0_c;
 }
 
+template <fixed::policy P>
+void tesxan(fixed::CellBlock stl) {
+  namespace cell = sharp::stl;
+  const fixed::RoutineScope<P> routine{kTesxan};
+  const bool flare = detail::flare_elevation<P>(stl);
+  auto IELFN = fixed::bind<P>(cell::IELFN, stl);
+  using Function = fixed::value_t<decltype(IELFN)>;
+  IELFN = flare ? Function::template from_counts<kEl3Function>() : Function::template from_counts<kEl2Function>();
+  detail::copy_elevation<P>(stl, flare ? detail::kEl3Cells : detail::kEl2Cells);
+}
+
 SHARP_NEWFI_EXTERN(autonv);
 SHARP_NEWFI_EXTERN(frmto);
 SHARP_NEWFI_EXTERN(modoff);
 SHARP_NEWFI_EXTERN(navoff);
+SHARP_NEWFI_EXTERN(tesxan);
 
 }  // namespace sharp::avionics_fixed

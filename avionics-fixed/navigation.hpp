@@ -3,16 +3,18 @@
 // (MLSTRY, TACTRY) in NEWFI form (reconstruction after section 5.2 (1)-(3), section 3.3 (6) and
 // gnc-notes C2-C4; docs/navigation.md).
 //
-// SBLGSN, with the azimuth (AZ) and DME valid. Counts of 1/4 ft relative to the AZ/DME site; the
-// angles' tangents at 2**16 per unit (TANGNT: a 9th-order odd series, the angle limited to 45 deg):
-//   TE      = tan EL2 when EL2 is valid, else 0
+// SBLGSN, with the azimuth (AZ) and DME valid, on the elevation function TESXAN selected (navcom.hpp):
+// EL2 or EL3, its angle ELSEL, flag ELSVL and site XELS YELS HELS, written HMEL etc. below. Counts of
+// 1/4 ft relative to the AZ/DME site; the angles' tangents at 2**16 per unit (TANGNT: a 9th-order odd
+// series, the angle limited to 45 deg):
+//   TE      = tan EL when EL is valid, else 0
 //   D       = height above the DME site where the elevation line reaches x = XMAZ
-//             (HMEL - HMAZ + TE (XMEL - XMAZ)); with EL2 not valid the held height HMLS - HMAZ
+//             (HMEL - HMAZ + TE (XMEL - XMAZ)); with EL not valid the held height HMLS - HMAZ
 //   A       = 1 + TA**2 + TE**2,  B = D TE,  C = D**2 - R**2
 //   X_R     = (B - SQRT(B**2 - AC)) / A         the approach-side root of A X**2 - 2 B X + C = 0
 //   XMLS    = XMAZ + X_R,  YMLS = YMAZ - X_R TA   (planar azimuth: tan AZ = right / forward)
-//   HMLS    = HMEL + TE SQRT((XMEL - XMLS)**2 + (YMEL - YMLS)**2)    only with EL2 valid
-//   IDS14   = EL2 valid
+//   HMLS    = HMEL + TE SQRT((XMEL - XMLS)**2 + (YMEL - YMLS)**2)    only with EL valid
+//   IDS14   = EL valid
 // Two scalings of B**2 - AC (section 5.2 (3)):
 //   historical: C scaled 2**-15 into a word, A C and B**2 at that scale, the square root of it
 //               scaled 2**-6 (SQRT(8 (B**2 - AC) 2**-15) = SQRT(B**2 - AC) / 64): `sblgsn_historical`;
@@ -126,12 +128,12 @@ bool quadratic_terms(fixed::CellBlock stl) {
   using namespace fixed::literals;
   namespace cell = sharp::stl;
   using R = Ratio16<P>;
-  const bool elevation = !(fixed::bind<P>(cell::IELVAL, stl) == 0_c);
+  const bool elevation = !(fixed::bind<P>(cell::IELSVL, stl) == 0_c);
   auto ITANAZ = fixed::bind<P>(cell::ITANAZ, stl);
   auto ITANEL = fixed::bind<P>(cell::ITANEL, stl);
   ITANAZ = tangent<P>(fixed::bind<P>(cell::IAZMLS, stl).read());
   if (elevation)
-    ITANEL = tangent<P>(fixed::bind<P>(cell::IELMLS, stl).read());
+    ITANEL = tangent<P>(fixed::bind<P>(cell::IELSEL, stl).read());
   else
     ITANEL = 0_c;
   const R ta = ITANAZ.read(), te = ITANEL.read();
@@ -140,8 +142,8 @@ bool quadratic_terms(fixed::CellBlock stl) {
   const auto IHMAZ = fixed::bind<P>(cell::IHMAZ, stl);
   auto ISBD = fixed::bind<P>(cell::ISBD, stl);
   if (elevation) {
-    const auto run = fixed::bind<P>(cell::IXMEL, stl) - fixed::bind<P>(cell::IXMAZ, stl);
-    ISBD = as_distance<P>(fixed::bind<P>(cell::IHMEL, stl) - IHMAZ) + times_ratio<P>(run, te);
+    const auto run = fixed::bind<P>(cell::IXELS, stl) - fixed::bind<P>(cell::IXMAZ, stl);
+    ISBD = as_distance<P>(fixed::bind<P>(cell::IHELS, stl) - IHMAZ) + times_ratio<P>(run, te);
   } else {
     ISBD = as_distance<P>(fixed::bind<P>(cell::IHMLS, stl) - IHMAZ);
   }
@@ -167,13 +169,13 @@ void position(fixed::CellBlock stl, const Distance<P>& root, bool elevation) {
     return;
   }
   IDS14 = set_discrete<fixed::value_t<decltype(IDS14)>>();
-  const auto dx = fixed::bind<P>(cell::IXMEL, stl) - IXMLS;
-  const auto dy = fixed::bind<P>(cell::IYMEL, stl) - IYMLS;
+  const auto dx = fixed::bind<P>(cell::IXELS, stl) - IXMLS;
+  const auto dy = fixed::bind<P>(cell::IYELS, stl) - IYMLS;
   const auto horizontal = square_root<Distance<P>>(dx * dx + dy * dy);
   // (1/4 per ft) x 2**16, by 2**12: 4 per ft.
   const auto rise = fixed::relabel<std::ratio<4>, fixed::unit::ft>(
       fixed::narrow(fixed::shift_right<12>(horizontal * fixed::bind<P>(cell::ITANEL, stl).read())));
-  fixed::bind<P>(cell::IHMLS, stl) = fixed::bind<P>(cell::IHMEL, stl) + rise;
+  fixed::bind<P>(cell::IHMLS, stl) = fixed::bind<P>(cell::IHELS, stl) + rise;
 }
 
 template <fixed::policy P>

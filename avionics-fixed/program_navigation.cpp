@@ -52,12 +52,13 @@ harness::RoutineSpec sblgsn() {
            "MLS azimuth, EL2 and DME to runway x, y, h: X_R = (B - SQRT(B**2 - AC))/A (section 5.2 (3)), in "
            "the corrected scaling",
            &fl::sblgsn, SHARP_FIXED_FORM(fx::sblgsn), kNavigation);
-  r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IELVAL, kDiscrete, 0),
+  // tesxan: the elevation function TESXAN selected, EL2's site in BLOCK DATA.
+  r.inputs = {cells(cell::IAZVAL, kDiscrete, 0), cells(cell::IELSVL, kDiscrete, 0),
               cells(cell::IDMVAL, kDiscrete, 0), cells(cell::IAZMLS, -40, 40),
-              cells(cell::IELMLS, 1, 12),        cells(cell::IDMMLS, 1500, 60000),
+              cells(cell::IELSEL, 1, 12),        cells(cell::IDMMLS, 1500, 60000),
               cells(cell::IXMAZ),                cells(cell::IYMAZ),
-              cells(cell::IHMAZ),                cells(cell::IXMEL),
-              cells(cell::IYMEL),                cells(cell::IHMEL)};
+              cells(cell::IHMAZ),                cells(cell::IXELS),
+              cells(cell::IYELS),                cells(cell::IHELS)};
   r.outputs = {cells(cell::ITANAZ), cells(cell::ITANEL), cells(cell::ISBA), cells(cell::ISBD),
                cells(cell::ISBB),   cells(cell::ISBS),   cells(cell::IXMLS), cells(cell::IYMLS),
                cells(cell::IDS14)};
@@ -67,6 +68,8 @@ harness::RoutineSpec sblgsn() {
                   {"ISBB", 2, kQuadraticTruncation},   {"ISBS", 3, kQuadraticTruncation},
                   {"IXMLS", 3, kQuadraticTruncation},  {"IYMLS", 4, kQuadraticTruncation},
                   {"IHMLS", 25, kHeightTruncation}};
+  // tesxan: a frame on the other elevation function in the float form at the switch point.
+  r.exceptions = tesxan_switch_exceptions({"ITANEL", "ISBA", "ISBD", "ISBB", "ISBS"});
   return r;
 }
 
@@ -177,11 +180,12 @@ Area navigation_area() {
       vhfils(),         sbils(),          vldnav(),         airacc_routine(), dircos_routine(),
       inerac_routine(), comfil_routine(), inergm_routine(), wind_routine(),   ilswnd_routine(),
       mlstry(),         tactry(),  // navrest: called by VLDNAV
-      autonv_routine(), frmto_routine(),  modoff_routine(), navoff_routine()};
+      autonv_routine(), frmto_routine(),  modoff_routine(), navoff_routine(),
+      tesxan_routine()};  // tesxan: before SBLGSN, which takes its elevation function
   // COMFIL's and INERGM's closed-loop tolerances follow from the fix routines' (program_navfilter.cpp).
   derive_loop_tolerances(routines, block_data);
   return {std::move(routines),
-          {"SBLGSN", "TACAN", "VORTAC", "VORTRY", "VORDME", "VHFILS", "SBILS", "VLDNAV", "AUTONV", "FRMTO", "MODOFF",
+          {"TESXAN", "SBLGSN", "TACAN", "VORTAC", "VORTRY", "VORDME", "VHFILS", "SBILS", "VLDNAV", "AUTONV", "FRMTO", "MODOFF",
            "NAVOFF", "AIRACC", "DIRCOS", "INERAC", "COMFIL", "INERGM", "WIND", "ILSWND"},
           block_data};
 }

@@ -80,4 +80,17 @@ void navoff(FloatBlock c) {
   at(c, cell::IMODOF) = 0;
 }
 
+void tesxan(FloatBlock c) {
+  const bool flare = at(c, cell::IELSW) != 0 && at(c, cell::IE3VAL) != 0 &&
+                     at(c, cell::IXMEL) - at(c, cell::IXMLS) < at(c, cell::IELMRG);
+  at(c, cell::IELFN) = flare ? fx::kEl3Function : fx::kEl2Function;
+  const fx::detail::ElevationCells& from = flare ? fx::detail::kEl3Cells : fx::detail::kEl2Cells;
+  const fx::detail::ElevationCells& to = fx::detail::kSelectedCells;
+  at(c, to.angle) = at(c, from.angle);
+  at(c, to.valid) = at(c, from.valid);
+  at(c, to.x) = at(c, from.x);
+  at(c, to.y) = at(c, from.y);
+  at(c, to.h) = at(c, from.h);
+}
+
 }  // namespace sharp::avionics_float

@@ -1,5 +1,5 @@
 #pragma once
-// AUTONV, FRMTO, MODOFF and NAVOFF in float form: avionics-fixed/navcom.hpp's logic in physical units
+// AUTONV, FRMTO, MODOFF, NAVOFF and TESXAN in float form: avionics-fixed/navcom.hpp's logic in physical units
 // (deg, frames).
 
 #include "harness/routine.hpp"
@@ -10,5 +10,6 @@ void autonv(harness::FloatBlock c);
 void frmto(harness::FloatBlock c);
 void modoff(harness::FloatBlock c);
 void navoff(harness::FloatBlock c);
+void tesxan(harness::FloatBlock c);
 
 }  // namespace sharp::avionics_float

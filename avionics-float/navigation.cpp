@@ -21,14 +21,14 @@ bool mls_usable(FloatBlock c) { return at(c, cell::IAZVAL) != 0 && at(c, cell::I
 
 // A, D and B of the quadratic; whether EL2 is used.
 bool quadratic_terms(FloatBlock c) {
-  const bool elevation = at(c, cell::IELVAL) != 0;
+  const bool elevation = at(c, cell::IELSVL) != 0;
   const double ta = tangent(at(c, cell::IAZMLS));
-  const double te = elevation ? tangent(at(c, cell::IELMLS)) : 0;
+  const double te = elevation ? tangent(at(c, cell::IELSEL)) : 0;
   at(c, cell::ITANAZ) = ta;
   at(c, cell::ITANEL) = te;
   at(c, cell::ISBA) = 1 + ta * ta + te * te;
   const double d = elevation
-                       ? at(c, cell::IHMEL) - at(c, cell::IHMAZ) + te * (at(c, cell::IXMEL) - at(c, cell::IXMAZ))
+                       ? at(c, cell::IHELS) - at(c, cell::IHMAZ) + te * (at(c, cell::IXELS) - at(c, cell::IXMAZ))
                        : at(c, cell::IHMLS) - at(c, cell::IHMAZ);
   at(c, cell::ISBD) = d;
   at(c, cell::ISBB) = d * te;
@@ -50,8 +50,8 @@ void sblgsn(FloatBlock c) {
   at(c, cell::IDS14) = elevation ? kSet : 0;
   if (!elevation) return;
   const double horizontal =
-      std::hypot(at(c, cell::IXMEL) - at(c, cell::IXMLS), at(c, cell::IYMEL) - at(c, cell::IYMLS));
-  at(c, cell::IHMLS) = at(c, cell::IHMEL) + horizontal * at(c, cell::ITANEL);
+      std::hypot(at(c, cell::IXELS) - at(c, cell::IXMLS), at(c, cell::IYELS) - at(c, cell::IYMLS));
+  at(c, cell::IHMLS) = at(c, cell::IHELS) + horizontal * at(c, cell::ITANEL);
 }
 
 void station_fix(FloatBlock c, const StationCells& s) {

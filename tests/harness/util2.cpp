@@ -54,8 +54,8 @@ TEST_CASE("UTIL2 writes the B-1 cells at their scales", "[util2]") {
   };
   CHECK(names(util2.outputs()) == std::vector<std::string>{"IDELCS", "IDLACS", "IDLRCS", "IDLTQC", "IDLFCS"});
   // B-1 and INPUT's 24, ITAS (nav-wind), the ILS's 4 (nav-ils), the MLS, TACAN and radar altimeter's 12
-  // (nav-filter), the VOR/DME's 4 (vor).
-  CHECK(util2.inputs().size() == 45);
+  // (nav-filter), the VOR/DME's 4 (vor), the MLS EL3's 2 (tesxan).
+  CHECK(util2.inputs().size() == 47);
 }
 
 TEST_CASE("the flaps follow IDLFCS only when the scenario couples them to the avionics", "[util2]") {
@@ -109,6 +109,8 @@ TEST_CASE("UTIL2 delivers the MLS, TACAN and radar altimeter signals", "[util2]"
   s.mls.azimuth_valid = true;
   s.mls.elevation_rad[aircraft::environment::kEl2] = aircraft::rad(6.25);
   s.mls.elevation_valid[aircraft::environment::kEl2] = true;
+  s.mls.elevation_rad[aircraft::environment::kEl3] = aircraft::rad(3.5);  // tesxan: EL3, valid
+  s.mls.elevation_valid[aircraft::environment::kEl3] = true;
   s.mls.dme_ft = 33152;
   s.mls.dme_valid = false;
   s.tacan.bearing_rad = aircraft::rad(270.5);
@@ -126,6 +128,8 @@ TEST_CASE("UTIL2 delivers the MLS, TACAN and radar altimeter signals", "[util2]"
   CHECK(avionics.word(stl::IDMMLS.number).value() == 8288);  // 1/4 per ft
   CHECK(avionics.word(stl::IAZVAL.number).value() == -1);
   CHECK(avionics.word(stl::IELVAL.number).value() == -1);
+  CHECK(avionics.word(stl::IE3MLS.number).value() == 1260);
+  CHECK(avionics.word(stl::IE3VAL.number).value() == -1);
   CHECK(avionics.word(stl::IDMVAL.number).value() == 0);
   CHECK(avionics.word(stl::ITCBRG.number).value() == 97380);
   CHECK(avionics.word(stl::ITCRNG.number).value() == 10000);

@@ -4,7 +4,7 @@ sharp_test(test_routines fixture.cpp equivalence.cpp behaviour.cpp executive.cpp
            navfilter.cpp
            navigation_loop.cpp navigation_scenarios.cpp
            vor.cpp
-           navcom.cpp
+           navcom.cpp tesxan.cpp
            guidance.cpp
            g4dbeg.cpp
            approach.cpp

@@ -46,6 +46,9 @@ void receive(Block& b, const env::Airfield& field, const Point& p) {
   set(b, cell::IAZVAL.number, az.in_coverage ? kSet : 0);
   set(b, cell::IELVAL.number, el.in_coverage ? kSet : 0);
   set(b, cell::IDMVAL.number, dme.in_coverage ? kSet : 0);
+  // tesxan: SBLGSN takes the function TESXAN selected; here EL2, whose site BLOCK DATA gives it.
+  set(b, cell::IELSEL.number, physical(b, cell::IELMLS.number));
+  set(b, cell::IELSVL.number, physical(b, cell::IELVAL.number));
 }
 
 // A -6 deg straight-in approach to the threshold, `lateral` ft right of the centreline.
@@ -167,6 +170,7 @@ TEST_CASE("SBLGSN: with EL2 not valid the height is held and D comes from it") {
   Block in = block_data();
   receive(in, field, {-3000, 0, 335});
   set(in, cell::IELVAL.number, 0);
+  set(in, cell::IELSVL.number, 0);  // tesxan: as TESXAN hands it on
   set(in, cell::IHMLS.number, 335);
   const Ran r = run(emulated, "SBLGSN", in);
   CHECK(r.at(cell::IHMLS.number) == 335);

@@ -124,12 +124,15 @@ TEST_CASE("the TACAN-to-MLS switch-over passes in every form, its transient with
     // docs/navigation.md's figures: the estimate moves from the TACAN's error to the MLS's, overshooting
     // as the filter's step response may (at most its position peak gain, 1.47, times the step) plus the
     // MLS noise, the hold and the fade keep each frame's step small
-    // (a fifth of the step between the fixes' errors taken at once), and it settles onto the MLS
-    // within the fade's 5 s and the 0.25 rad/s pole's settling.
+    // (a fifth of the step between the fixes' errors taken at once), and it comes onto the MLS: 20 s after the switch the error left is the MLS's own (under the straight-in's
+    // 40 ft along-track bound), not the TACAN's. The MLS's own error wanders by some 25 ft over tens
+    // of seconds, so the time to come within 10 ft of the window's end value is reported, not held.
     const double step_between = s["step_ft"].get<double>();
     CHECK(s["moved_ft"].get<double>() < stoland::peak_gains(0.25, 800).position * step_between + 30.0);
     CHECK(s["largest_step_ft"].get<double>() < 0.2 * step_between);
-    CHECK(s["settled_after_s"].get<double>() < 25.0);
+    const Error2 settled{s["settled_ft"][0].get<double>(), s["settled_ft"][1].get<double>()};
+    CHECK(std::hypot(settled.x, settled.y) < 40.0);
+    CHECK(std::hypot(before.x, before.y) > 4 * std::hypot(settled.x, settled.y));
   }
   // The fixed form and the listing fly the same aircraft to the bit: the same switch frame.
   CHECK(switched.at("fixed") == switched.at("1819"));

@@ -56,14 +56,15 @@ TEST_CASE("the report's 1819A addresses of Fig. 2.2 are kept") {
   CHECK_FALSE(spec("IAL").address_from_report);
 }
 
-TEST_CASE("every named word has its own address, allocated in bank 1 below LATINT or in the second window") {
+TEST_CASE("every named word has its own address, allocated in bank 1 below LATINT or in the second or third window") {
   const std::vector<std::uint32_t> words = named_words();
   const std::set<std::uint32_t> distinct(words.begin(), words.end());
   CHECK(distinct.size() == words.size());
   for (std::uint32_t a : words) {
     CAPTURE(a);
-    // LATINT is stored at 12340 (Fig. 2.3); the second window lies between the lateral and speed areas.
-    CHECK(((a >= 010100 && a <= 012337) || (a >= 016200 && a <= 016377)));
+    // LATINT is stored at 12340 (Fig. 2.3); the second window lies between the lateral and speed areas,
+    // the third (tesxan) between ILS.S's code and its storage.
+    CHECK(((a >= 010100 && a <= 012337) || (a >= 016200 && a <= 016377) || (a >= 014100 && a <= 014167)));
   }
   // First fit in cell order from the window's first word.
   CHECK(spec("IACCXB").address == 010100);

@@ -338,12 +338,14 @@ json axis_error(const RunResult& r, const ConfigRun& c, const NavigationAxis& ax
 
 // A change of the selected navaid (INAVSL) at frame k and the horizontal estimate's transient after
 // it, over the 20 s that follow (or up to the next change or the end): how far the error (estimate
-// minus truth) moves from its value before the switch, its largest move in one frame, and when it
-// last leaves 10 ft of where it settles (its mean over the window's last 5 s).
+// minus truth) moves from its value before the switch, its largest move in one frame, and when its
+// 1 s mean last leaves 10 ft of where it settles (its mean over the window's last 5 s). The mean
+// keeps the new navaid's noise out of the transient; the navaid's own slow error (an MLS error wanders
+// by some 25 ft over tens of seconds) is in both, so "settled" is where the error is at the window's end.
 struct Horizontal {
   std::size_t x, y;  // the IXNAV and IYNAV columns
 };
-constexpr std::size_t kSwitchWindowFrames = 400, kSettledFrames = 100;
+constexpr std::size_t kSwitchWindowFrames = 400, kSettledFrames = 100, kMeanFrames = 20;
 constexpr double kSettledFt = 10.0;
 
 json switch_over(const RunResult& r, const ConfigRun& c, Horizontal cells, std::size_t navaid, std::size_t k,
@@ -360,11 +362,17 @@ json switch_over(const RunResult& r, const ConfigRun& c, Horizontal cells, std::
   for (std::size_t j = end - tail; j < end; ++j) settled += error(j) / static_cast<double>(tail);
   double moved = 0, largest_step = 0, settled_after = 0;
   Eigen::Vector2d previous = before;
+  // The settling is judged on the error's mean over the last second, so that the new navaid's noise
+  // (the estimate follows an MLS fix to a few feet) does not count as transient.
+  Eigen::Vector2d second = Eigen::Vector2d::Zero();
   for (std::size_t j = k; j < end; ++j) {
     const Eigen::Vector2d e = error(j);
     moved = std::max(moved, (e - before).norm());
     largest_step = std::max(largest_step, (e - previous).norm());
-    if ((e - settled).norm() > kSettledFt) settled_after = static_cast<double>(j - k + 1) * r.frame_s;
+    second += e;
+    if (j >= k + kMeanFrames) second -= error(j - kMeanFrames);
+    const Eigen::Vector2d mean = second / static_cast<double>(std::min(j - k + 1, kMeanFrames));
+    if ((mean - settled).norm() > kSettledFt) settled_after = static_cast<double>(j - k + 1) * r.frame_s;
     previous = e;
   }
   return {{"time_s", static_cast<double>(k) * r.frame_s},

@@ -44,7 +44,7 @@ struct ChannelSpec {
 };
 
 // Appendix B-1, "Parameters Transferred from A/C Model (8400) to 1819A", in this order.
-constexpr std::array<ChannelSpec, 45> kInputs{{
+constexpr std::array<ChannelSpec, 47> kInputs{{
     {"IACCXB", "ft/s^2"}, {"IACCYB", "ft/s^2"}, {"IACCZB", "ft/s^2"}, {"ITHETA", "deg"},
     {"IPSI", "deg"},      {"IPHI", "deg"},      {"IDLFLP", "deg"},    {"ITHRTE", "deg/s"},
     {"ITHDOT", "rad/s"},  {"IPHDOT", "rad/s"},  {"IPSDOT", "rad/s"},  {"IPSIA", "deg"},
@@ -63,6 +63,8 @@ constexpr std::array<ChannelSpec, 45> kInputs{{
     {"IDS12", "discrete"}, {"IDS13", "discrete"}, {"IRDALT", "ft"},   {"IRDVAL", "discrete"},
     // The VOR/DME receivers (vor; docs/navigation.md, "VOR/DME"): IDS02 VOR valid, IDS01 DME valid (B-3).
     {"IVRBRG", "rad"},    {"IVDRNG", "ft"},     {"IDS02", "discrete"}, {"IDS01", "discrete"},
+    // The MLS flare elevation EL3 (tesxan; docs/navigation.md, "TESXAN"), as EL2's IELMLS and IELVAL.
+    {"IE3MLS", "rad"},    {"IE3VAL", "discrete"},
 }};
 
 // "Parameters Transferred from 1819A to A/C Model (8400)", and the flap command.
@@ -160,6 +162,8 @@ void Util2::send(const InterfaceSignals& s, Avionics& avionics) {
       s.vor.range_ft,
       discrete(s.vor.bearing_valid),
       discrete(s.vor.range_valid),
+      s.mls.elevation_rad[aircraft::environment::kEl3],
+      discrete(s.mls.elevation_valid[aircraft::environment::kEl3]),
   };
   std::array<double, kInputs.size()> scaled;
   for (std::size_t i = 0; i < raw.size(); ++i) scaled[i] = raw[i] * inputs_[i].factor;
