@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "avionics-float/block.hpp"
+#include "avionics-float/vertical.hpp"
 
 namespace sharp::avionics_float {
 
@@ -16,7 +17,6 @@ using fourd::kFullAuto;
 constexpr double kCrossTrackLimit = 2000;  // ft
 constexpr double kCrossRateLimit = 200;    // ft/s
 constexpr double kHeightLimit = 200;       // ft
-constexpr double kLowestSpeed = 40;        // ft/s: the FPA law's (vertical.cpp)
 constexpr int kWaypoints = 30;
 
 bool autopilot(FloatBlock c) { return at(c, cell::IAPEN) != 0; }
@@ -52,25 +52,24 @@ void ap4dlt(FloatBlock c) {
 }
 
 void ap4dvt(FloatBlock c) {
-  const double speed = std::max(at(c, cell::IVGND), kLowestSpeed);
-  const double gamma = at(c, cell::IHDTCM) / speed * kDegPerRad;
+  const double gamma = vertical::flight_path_angle(c);
   if (!autopilot(c) || at(c, cell::IPMODE) != kFullAuto) {
     at(c, cell::IG4GC) = gamma;
     at(c, cell::IG4THR) = at(c, cell::IVPCMD);
     at(c, cell::IG4INT) = 0;
     return;
   }
+  const double speed = std::max(at(c, cell::IVGND), vertical::kLowestSpeed);
   const double correction =
       limited(at(c, cell::IKG4H) * limited(at(c, cell::IG4EH), kHeightLimit) / speed * kDegPerRad, at(c, cell::IG4GLM));
   const int segment = std::clamp(static_cast<int>(at(c, cell::IG4WP)), 1, kWaypoints);
   const double target = element(c, cell::IWPGI, segment) - correction;
   double& command = at(c, cell::IG4GC);
-  command += limited(target - command, at(c, cell::IFPARL) * kFrameSeconds);
-  // FPASEL's law (vertical.cpp's fpa_law), its integral summed here.
-  const double error = command - gamma;
-  const double limit = at(c, cell::ITHCML);
-  at(c, cell::ITHCOM) = limited(error * at(c, cell::IKGAMA) + at(c, cell::IG4THR) + at(c, cell::IG4INT), limit);
-  at(c, cell::IG4INT) = limited(at(c, cell::IG4INT) + error * at(c, cell::IGAMAI), limit);
+  command = vertical::toward(command, target, at(c, cell::IFPARL) * kFrameSeconds);
+  // FPASEL's law, its integral summed here (the INTEG routines do not carry IG4INT).
+  const vertical::PitchCommand law = vertical::fpa_law(c, command, gamma, at(c, cell::IG4THR), at(c, cell::IG4INT));
+  at(c, cell::ITHCOM) = law.command;
+  at(c, cell::IG4INT) = limited(at(c, cell::IG4INT) + law.increment, at(c, cell::ITHCML));
 }
 
 void ap4dsp(FloatBlock c) {

@@ -7,26 +7,31 @@
 
 namespace sharp::avionics_float {
 
-namespace {
+namespace vertical {
 
-namespace cell = stl;
-
-bool engaged(FloatBlock c, double mode) { return at(c, cell::IAPEN) != 0 && at(c, cell::IPMODE) == mode; }
-
-// The small angle of the path, tan gamma = h-dot / V_g, in degrees; V_g at least 40 ft/s.
 double flight_path_angle(FloatBlock c) {
-  return at(c, cell::IHDTCM) / std::max(at(c, cell::IVGND), 40.0) * kDegPerRad;
+  return at(c, stl::IHDTCM) / std::max(at(c, stl::IVGND), kLowestSpeed) * kDegPerRad;
 }
-
-struct PitchCommand {
-  double command, increment;
-};
 
 PitchCommand fpa_law(FloatBlock c, double gamma_command, double gamma, double reference, double integral) {
   const double error = gamma_command - gamma;
-  const double command = error * at(c, cell::IKGAMA) + reference + integral;
-  return {limited(command, at(c, cell::ITHCML)), error * at(c, cell::IGAMAI)};
+  const double command = error * at(c, stl::IKGAMA) + reference + integral;
+  return {limited(command, at(c, stl::ITHCML)), error * at(c, stl::IGAMAI)};
 }
+
+double toward(double command, double target, double step) { return command + limited(target - command, step); }
+
+}  // namespace vertical
+
+namespace {
+
+namespace cell = stl;
+using vertical::flight_path_angle;
+using vertical::fpa_law;
+using vertical::PitchCommand;
+using vertical::toward;
+
+bool engaged(FloatBlock c, double mode) { return at(c, cell::IAPEN) != 0 && at(c, cell::IPMODE) == mode; }
 
 struct AltitudeTerm {
   double error, term;
@@ -43,9 +48,6 @@ double unprotected_command(FloatBlock c) { return at(c, cell::IVPCMD); }
 bool any_engaged(FloatBlock c) {
   return engaged(c, 6) || engaged(c, 7) || engaged(c, 8) || engaged(c, 10) || engaged(c, 16);
 }
-
-// A command stepping toward its target by at most `step`.
-double toward(double command, double target, double step) { return command + limited(target - command, step); }
 
 // The backside (gnc-notes C9): from the flap threshold IBKFLP on, with the autothrottle in IAS hold,
 // the altitude hold's elevator holds the speed and TASS's throttle the altitude. IAS select flies its
