@@ -26,7 +26,7 @@ target_link_libraries(sharp_avionics_fixed PUBLIC sharp_fixed sharp_stl PRIVATE 
 add_library(sharp_program program.cpp program_modes.cpp program_vertical.cpp program_lateral.cpp program_speed.cpp
   program_navigation.cpp program_navfilter.cpp program_wind.cpp program_ils.cpp program_user.cpp
   program_guidance.cpp program_g4dbeg.cpp program_vor.cpp program_approach.cpp
-  program_ap4d.cpp program_locapp.cpp program_navcom.cpp)
+  program_ap4d.cpp program_locapp.cpp program_navcom.cpp stored_trajectory.cpp)
 target_include_directories(sharp_program PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sharp_program
   PUBLIC sharp_harness sharp_stl sharp_avionics_fixed sharp_avionics_float sharp_avionics_1819

@@ -4,7 +4,8 @@
 // docs/guidance.md "G4DBEG" gives the laws, the scales and the choices.
 //
 // In operate, once IWPVAL is set with IWPERR clear and INWP >= 2, every frame:
-//   first     IG4WP = 2 (the line arriving at waypoint 2), IG4TIM = 2 IWPTI(1), IG4CNT = 0;
+//   first     IG4WP = W = ICP where 2 <= ICP <= N, else 2 (the line arriving at waypoint W), IG4TIM =
+//             2 IWPTI(1), IG4CNT = 0;
 //   segment   the line arriving at i runs from WP(i-1) + IWPDI(i-1) u to WP(i) - IWPDI(i) u, u the
 //             leg's unit vector at 2**15 (WPINTZ's leg()); A = (P - WP(i-1)) . u - IWPDI(i-1) along it,
 //             the arc at i about (IWPXRI, IWPYRI) sweeps THETA = the angle from the entry radius to
@@ -27,6 +28,11 @@
 //             counts of 100 per kt per ft), limited to IWPVMN(i) below and IWPVMX(i) above (0: none);
 //   arrival   where IG4CNT = 0, after the speed law: IG4DT = IG4DS x 1185 / (2 IG4VR) (WPINTZ's
 //             1185), IG4ETA = IWPTI(IG4WP) - IG4DT, IG4ETL = IWPTI(INWP) - IG4DT;
+//   capture   in the first frame, after the segment, where 2 <= ICP <= N: IG4TIM = 2 IWPTI(W-1) -
+//             (IWPLI(W-1) - IG4SAC) x 1185 / IWPVI(W-1) where IWPVI(W-1) > 0 (the phantom at the aircraft's
+//             station at W-1's speed); IG4CPF set where ICP is not 0 and the aircraft is not on the line
+//             arriving at W (ICP not 2..N, or sequenced on) with A + IWPDI(W-1) <= -1000 (section 4.2's
+//             rule: 1000 ft plus the line's length behind W), else clear;
 //   clock     IG4TIM + 1, IG4CNT + 1 modulo 200.
 
 #include <algorithm>
@@ -54,6 +60,9 @@ using detail::within_half_turn;
 
 inline constexpr int kPhantomFrames = 200;  // 10 s
 inline constexpr int kSpeedFrames = 4;      // 5 times a second
+inline constexpr int kCaptureLeadFt = 1000;  // section 4.2: 1000 ft behind the segment's start
+// K_s = 1/60 1/s: 0.98748 counts of 100 per kt per ft, 64715 / 2**16.
+inline constexpr fixed::Constant<64715> kSpeedGain{};
 
 template <fixed::policy P>
 struct Position {
@@ -85,8 +94,8 @@ PathFt<P> arc_of(const PathFt<P>& radius, const Course<P>& angle) {
 // Where the aircraft is on one segment.
 template <fixed::policy P>
 struct OnSegment {
-  PathFt<P> cross{}, station{};
-  Course<P> course{}, swept{};  // swept: the arc's THETA
+  PathFt<P> cross{}, station{}, along{};  // along: a line's A
+  Course<P> course{}, swept{};            // swept: the arc's THETA
   bool past_end = false;
 };
 
@@ -104,6 +113,7 @@ OnSegment<P> on_line(fixed::CellBlock stl, int i, int n, const Position<P>& p) {
   const PathFt<P> straight = leg.length - D(i - 1) - D(i);
   OnSegment<P> o;
   o.cross = fixed::narrow(fixed::shift_right<15>(dy * leg.ux - dx * leg.uy));
+  o.along = along;
   const PathFt<P> half_arc = fixed::relabel<std::ratio<1>, fixed::unit::ft>(
       fixed::shift_right<1>(arc_of<P>(R(i - 1).read(), abs(turn_angle<P>(stl, i - 1, n)))));
   o.station = L(i - 1) + half_arc + along;
@@ -193,7 +203,7 @@ Course<P> reference_bank(fixed::CellBlock stl, int i, int n) {
 }
 
 template <fixed::policy P>
-void path_following(fixed::CellBlock stl, int n) {
+OnSegment<P> path_following(fixed::CellBlock stl, int n) {
   using namespace fixed::literals;
   const OnSegment<P> o = follow<P>(stl, n, aircraft<P>(stl));
   fixed::bind<P>(stl::IG4EY, stl) = o.cross;
@@ -205,6 +215,26 @@ void path_following(fixed::CellBlock stl, int n) {
   const bool arc = !(fixed::bind<P>(stl::IG4ARC, stl) == 0_c);
   fixed::bind<P>(stl::IG4PHR, stl) =
       arc ? reference_bank<P>(stl, fixed::bind<P>(stl::IG4WP, stl).read().counts(), n) : Course<P>{};
+  return o;
+}
+
+// The first frame of a capture of waypoint w: the clock with the phantom at the aircraft's station, and
+// whether the aircraft meets the report's rule (on the line arriving at w, 1000 ft behind its start).
+template <fixed::policy P>
+bool capture(fixed::CellBlock stl, int w, const OnSegment<P>& o) {
+  using namespace fixed::literals;
+  const auto T = fixed::bind_array<P>(stl::IWPTI, stl);
+  const auto speed = fixed::bind_array<P>(stl::IWPVI, stl)(w - 1).read();
+  if (0_c < speed) {
+    auto IG4TIM = fixed::bind<P>(stl::IG4TIM, stl);
+    using Clock = fixed::value_t<decltype(IG4TIM)>;
+    const PathFt<P> behind = fixed::bind_array<P>(stl::IWPLI, stl)(w - 1) - o.station;
+    IG4TIM = fixed::relabel<typename Clock::scale, typename Clock::unit>(fixed::shift_left<1>(T(w - 1).read())) -
+             fixed::relabel<typename Clock::scale, typename Clock::unit>((behind * 1185_c) / speed);
+  }
+  const bool on_it = fixed::bind<P>(stl::IG4WP, stl).read().counts() == w && fixed::bind<P>(stl::IG4ARC, stl) == 0_c;
+  const PathFt<P> lead = PathFt<P>::template from_counts<kCaptureLeadFt>();
+  return on_it && !(-lead < o.along + fixed::bind_array<P>(stl::IWPDI, stl)(w - 1));
 }
 
 // The phantom from the schedule at the time IG4TIM: IG4SPH and IG4VR.
@@ -256,9 +286,8 @@ void speed_command(fixed::CellBlock stl) {
   IG4SRF = fixed::bind<P>(stl::IG4SPH, stl) +
            fixed::relabel<std::ratio<1>, fixed::unit::ft>(fixed::narrow(fixed::shift_right<17>(product * 3540_c)));
   IG4DS = fixed::bind<P>(stl::IG4SAC, stl) - IG4SRF;
-  // K_s = 1/60 1/s: 0.98748 counts of 100 per kt per ft, 64715 / 2**16.
   Speed command = IG4VR - fixed::relabel<typename Speed::scale, typename Speed::unit>(
-                              fixed::narrow(fixed::shift_right<16>(IG4DS.read() * 64715_c)));
+                              fixed::narrow(fixed::shift_right<16>(IG4DS.read() * kSpeedGain)));
   const int i = fixed::bind<P>(stl::IG4WP, stl).read().counts();
   const Speed low = fixed::bind_array<P>(stl::IWPVMN, stl)(i).read(), high = fixed::bind_array<P>(stl::IWPVMX, stl)(i).read();
   if (command < low) command = low;
@@ -297,14 +326,23 @@ void g4dbeg(fixed::CellBlock stl) {
   auto IG4CNT = fixed::bind<P>(cell::IG4CNT, stl);
   using Count = fixed::value_t<decltype(IG4CNT)>;
   using Clock = fixed::value_t<decltype(IG4TIM)>;
-  if (IG4WP == 0_c) {  // the first frame of the 4D guidance
-    IG4WP = fixed::value_t<decltype(IG4WP)>::template from_counts<2>();
+  const bool first = IG4WP == 0_c;  // the first frame of the 4D guidance
+  const int asked = fixed::bind<P>(cell::ICP, stl).read().counts();
+  const bool captured = asked >= 2 && asked <= n;
+  if (first) {
+    IG4WP = fixed::value_t<decltype(IG4WP)>::from_word(*word::Word::from_int(captured ? asked : 2));
     fixed::bind<P>(cell::IG4ARC, stl) = 0_c;
     IG4TIM = fixed::relabel<typename Clock::scale, typename Clock::unit>(
         fixed::shift_left<1>(fixed::bind_array<P>(cell::IWPTI, stl)(1).read()));
     IG4CNT = 0_c;
   }
-  g4::path_following<P>(stl, n);
+  const g4::OnSegment<P> o = g4::path_following<P>(stl, n);
+  if (first) {
+    auto IG4CPF = fixed::bind<P>(cell::IG4CPF, stl);
+    using Discrete = fixed::value_t<decltype(IG4CPF)>;
+    const bool met = captured && g4::capture<P>(stl, asked, o);
+    IG4CPF = asked != 0 && !met ? set_discrete<Discrete>() : Discrete{};
+  }
   const int frames = IG4CNT.read().counts();
   if (frames == 0) g4::phantom<P>(stl, n);
   if (frames % g4::kSpeedFrames == 0) g4::speed_command<P>(stl);

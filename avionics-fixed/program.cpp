@@ -18,11 +18,13 @@
 #include "avionics-fixed/pitch.hpp"
 #include "avionics-fixed/program_ap4d.hpp"
 #include "avionics-fixed/program_approach.hpp"
+#include "avionics-fixed/program_g4dbeg.hpp"
 #include "avionics-fixed/program_guidance.hpp"
 #include "avionics-fixed/program_locapp.hpp"
 #include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "avionics-fixed/stored_trajectory.hpp"
 #include "avionics-float/clock.hpp"
 #include "avionics-float/engage.hpp"
 #include "avionics-float/input.hpp"
@@ -271,6 +273,12 @@ void place(std::vector<std::string_view>& frame, std::vector<harness::RoutineSpe
   }
 }
 
+harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
+  const auto it = std::find_if(p.routines.begin(), p.routines.end(), [&](const auto& r) { return r.name == name; });
+  if (it == p.routines.end()) throw Error(std::string(name) + " is not registered");
+  return *it;
+}
+
 harness::Program build() {
   harness::Program p;
   p.name = "STOLAND";
@@ -295,6 +303,8 @@ harness::Program build() {
   p.includes = {{"stl.inc", cell::assembler_include()}};
   p.block_data = block_data();
   p.terminate_cell = cell::IDS44.name;
+  p.stored_trajectory = stored_trajectory();
+  derive_loop_tolerances(registered(p, "G4DBEG"), p.routine("COMFIL"));
   return p;
 }
 

@@ -2,11 +2,18 @@
 // cells and the float-against-fixed tolerances and their reasons.
 #include "avionics-fixed/program_g4dbeg.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string_view>
+
+#include <fmt/format.h>
 
 #include "avionics-fixed/g4dbeg.hpp"
 #include "avionics-fixed/registration.hpp"
 #include "avionics-float/g4dbeg.hpp"
+#include "avionics-fixed/stl.hpp"
+#include "harness/cells.hpp"
+#include "support/error.hpp"
 
 namespace sharp::stoland {
 namespace {
@@ -38,14 +45,31 @@ constexpr std::string_view kReferenceSpeed = "the fraction at 2**15 times the sp
 constexpr std::string_view kSpeed =
     "IG4DS's 8 ft times K_s (0.99 counts per ft) and the gain's product truncated: 5.6 counts seen";
 constexpr std::string_view kTime = "IG4DS's error over V_ref and the quotient truncated: 1.49 counts seen";
-// In the closed loop the two forms' navigation estimates differ within COMFIL's derived bounds
-// (program_navfilter.cpp: IXNAV and IYNAV 12 counts of 4 ft, IHNAV 59 counts of 0.25 ft), which the
-// errors carry one for one.
 constexpr std::string_view kHorizontalLoop =
-    "the navigation position's closed-loop bound (IXNAV, IYNAV: 12 counts of 4 ft, 48 ft) added to one call's";
-constexpr std::string_view kHeightLoop =
-    "the navigation height's closed-loop bound (IHNAV: 59 counts of 0.25 ft) added to one call's";
-constexpr std::string_view kSpeedLoop = "the along-track error's closed-loop bound (60 ft) times K_s (0.99 counts per ft)";
+    "one call's, plus the navigation position's closed-loop bound (COMFIL's IXNAV, IYNAV, the larger)";
+constexpr std::string_view kHeightLoop = "one call's, plus the navigation height's closed-loop bound (COMFIL's IHNAV)";
+constexpr std::string_view kSpeedLoop = "one call's, plus the along-track error's closed-loop bound (IG4DS) times K_s";
+
+const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_view cell) {
+  for (const harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) return t;
+  throw Error(fmt::format("{} declares no tolerance for {}", r.name, cell));
+}
+
+// A loop bound of `from` in physical units, as counts of `cell`.
+double in_counts(const harness::Tolerance& from, std::string_view cell) {
+  const common::CommonBlock& block = stl::table();
+  const double physical = from.loop_lsb * block.covering(*harness::find_cell(block, from.cell))->lsb();
+  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
+}
+
+void add_loop(harness::RoutineSpec& r, std::string_view cell, double carried, std::string_view why) {
+  for (harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) {
+      t.loop_lsb = t.lsb + carried;
+      t.loop_why = why;
+    }
+}
 
 }  // namespace
 
@@ -62,26 +86,35 @@ harness::RoutineSpec g4dbeg_routine() {
               cells(cell::IWPXI),  cells(cell::IWPYI),  cells(cell::IWPZI),  cells(cell::IWPRI),
               cells(cell::IWPVI),  cells(cell::IWPTI),  cells(cell::IWPVMN), cells(cell::IWPVMX),
               cells(cell::IWPCI),  cells(cell::IWPDI),  cells(cell::IWPXRI), cells(cell::IWPYRI),
-              cells(cell::IWPLI)};
+              cells(cell::IWPLI),  cells(cell::ICP, 0, 5)};
   r.outputs = {cells(cell::IG4EY),  cells(cell::IG4SAC), cells(cell::IG4EH),  cells(cell::IG4PSR),
                cells(cell::IG4PHR), cells(cell::IG4SRF), cells(cell::IG4DS),  cells(cell::IG4VC),
                cells(cell::IG4DT),  cells(cell::IG4ETA), cells(cell::IG4ETL)};
   r.state = {cells(cell::IG4WP, 0, 0), cells(cell::IG4ARC, 0, 0), cells(cell::IG4SPH), cells(cell::IG4VR),
-             cells(cell::IG4TIM),      cells(cell::IG4CNT, 0, 0)};
-  r.tolerances = {{"IG4EY", 3, kCross, 51, kHorizontalLoop},
-                  {"IG4SAC", 4, kStation, 52, kHorizontalLoop},
-                  {"IG4EH", 4, kHeight, 63, kHeightLoop},
+             cells(cell::IG4TIM),      cells(cell::IG4CNT, 0, 0), cells(cell::IG4CPF, 0, 0)};
+  r.tolerances = {{"IG4EY", 3, kCross},
+                  {"IG4SAC", 4, kStation},
+                  {"IG4EH", 4, kHeight},
                   {"IG4PSR", 4, kCourse},
                   {"IG4PHR", 4, kBank},
                   {"IG4SPH", 12, kPhantom},
                   {"IG4SRF", 12, kPhantom},
-                  {"IG4DS", 12, kAlong, 60, kHorizontalLoop},
+                  {"IG4DS", 12, kAlong},
                   {"IG4VR", 2, kReferenceSpeed},
-                  {"IG4VC", 9, kSpeed, 68, kSpeedLoop},
+                  {"IG4VC", 9, kSpeed},
                   {"IG4DT", 3, kTime},
                   {"IG4ETA", 3, kTime},
                   {"IG4ETL", 3, kTime}};
   return r;
+}
+
+void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::RoutineSpec& comfil) {
+  const double horizontal = std::max(in_counts(tolerance(comfil, "IXNAV"), "IG4EY"),
+                                     in_counts(tolerance(comfil, "IYNAV"), "IG4EY"));
+  for (std::string_view cell : {"IG4EY", "IG4SAC", "IG4DS"}) add_loop(g4dbeg, cell, horizontal, kHorizontalLoop);
+  add_loop(g4dbeg, "IG4EH", in_counts(tolerance(comfil, "IHNAV"), "IG4EH"), kHeightLoop);
+  const double along = tolerance(g4dbeg, "IG4DS").loop_lsb;
+  add_loop(g4dbeg, "IG4VC", std::ceil(along * static_cast<double>(fx::g4::kSpeedGain.value) / 65536.0), kSpeedLoop);
 }
 
 }  // namespace sharp::stoland

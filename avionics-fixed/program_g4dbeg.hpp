@@ -8,4 +8,10 @@ namespace sharp::stoland {
 
 harness::RoutineSpec g4dbeg_routine();
 
+// G4DBEG's closed-loop bounds: its errors carry the navigation estimate's float-against-fixed
+// difference one for one, so each is one call's tolerance plus COMFIL's derived bound on the position
+// or height it reads (program_navfilter.cpp), in the error's counts; the speed command adds the along-
+// track bound times K_s. Called once both are registered.
+void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::RoutineSpec& comfil);
+
 }  // namespace sharp::stoland

@@ -17,6 +17,7 @@ constexpr double kGravity = 32.174;           // ft/s**2
 constexpr double kSpeedGain = 1.0 / 60;       // K_s, 1/s (gnc-notes C7)
 constexpr int kPhantomFrames = 200;           // 10 s
 constexpr int kSpeedFrames = 4;               // 5 times a second
+constexpr double kCaptureLeadFt = 1000;       // section 4.2: 1000 ft behind the segment's start
 
 double half_turn(double deg) {
   if (deg > 180) return deg - 360;
@@ -32,7 +33,7 @@ double turn_angle(FloatBlock c, int i, int n) {
 double arc_of(double radius, double deg) { return radius * deg / kDegPerRad; }
 
 struct OnSegment {
-  double cross = 0, station = 0, course = 0, swept = 0;
+  double cross = 0, station = 0, course = 0, swept = 0, along = 0;  // along: a line's A
   bool past_end = false;
 };
 
@@ -46,6 +47,7 @@ OnSegment on_line(FloatBlock c, int i, int n, double x, double y) {
   const double straight = length - element(c, cell::IWPDI, i - 1) - element(c, cell::IWPDI, i);
   OnSegment o;
   o.cross = dy * ux - dx * uy;
+  o.along = along;
   o.station = element(c, cell::IWPLI, i - 1) +
               arc_of(element(c, cell::IWPRI, i - 1), std::abs(turn_angle(c, i - 1, n))) / 2 + along;
   o.course = element(c, cell::IWPCI, i - 1);
@@ -102,13 +104,25 @@ double reference_bank(FloatBlock c, int i, int n) {
   return turn_angle(c, i, n) < 0 ? -bank : bank;
 }
 
-void path_following(FloatBlock c, int n) {
+OnSegment path_following(FloatBlock c, int n) {
   const OnSegment o = follow(c, n, at(c, cell::IXNAV), at(c, cell::IYNAV));
   at(c, cell::IG4EY) = o.cross;
   at(c, cell::IG4SAC) = o.station;
   at(c, cell::IG4PSR) = o.course;
   at(c, cell::IG4EH) = at(c, cell::IHNAV) - reference_height(c, n, o.station);
   at(c, cell::IG4PHR) = at(c, cell::IG4ARC) != 0 ? reference_bank(c, static_cast<int>(at(c, cell::IG4WP)), n) : 0;
+  return o;
+}
+
+// The first frame of a capture of waypoint w (2..n): the report's rule, that the aircraft starts at
+// least 1000 ft behind the start of the line arriving at w (1000 ft plus its length behind w), and
+// the schedule's clock where the phantom is at the aircraft's station at waypoint w-1's speed.
+bool capture(FloatBlock c, int w, const OnSegment& o) {
+  const bool on_it = at(c, cell::IG4WP) == w && at(c, cell::IG4ARC) == 0;
+  const bool behind = on_it && o.along + element(c, cell::IWPDI, w - 1) <= -kCaptureLeadFt;
+  const double v = element(c, cell::IWPVI, w - 1) * kFtPerSecondPerKt;
+  if (v > 0) at(c, cell::IG4TIM) = element(c, cell::IWPTI, w - 1) - (element(c, cell::IWPLI, w - 1) - o.station) / v;
+  return behind;
 }
 
 // The phantom on the schedule: constant acceleration between waypoints, as WPINTZ times it.
@@ -160,13 +174,17 @@ void g4dbeg(FloatBlock c) {
   if (at(c, cell::IWPVAL) == 0 || at(c, cell::IWPERR) != 0) return;
   const int n = std::min(static_cast<int>(at(c, cell::INWP)), harness::kMaxWaypoints);
   if (n < 2) return;
-  if (at(c, cell::IG4WP) == 0) {  // the first frame of the 4D guidance
-    at(c, cell::IG4WP) = 2;
+  const bool first = at(c, cell::IG4WP) == 0;  // the first frame of the 4D guidance
+  const int asked = static_cast<int>(at(c, cell::ICP));
+  const bool captured = asked >= 2 && asked <= n;
+  if (first) {
+    at(c, cell::IG4WP) = captured ? asked : 2;
     at(c, cell::IG4ARC) = 0;
     at(c, cell::IG4TIM) = element(c, cell::IWPTI, 1);
     at(c, cell::IG4CNT) = 0;
   }
-  path_following(c, n);
+  const OnSegment o = path_following(c, n);
+  if (first) at(c, cell::IG4CPF) = asked != 0 && !(captured && capture(c, asked, o)) ? kSet : 0;
   const int frames = static_cast<int>(at(c, cell::IG4CNT));
   if (frames == 0) phantom(c, n);
   if (frames % kSpeedFrames == 0) speed_command(c);

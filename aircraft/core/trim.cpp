@@ -52,8 +52,8 @@ class TrimProblem {
     atmosphere_ = model.atmosphere(r.height_ft);
     tas_ = true_from_equivalent_airspeed(r.veq_kt * kFpsPerKt, atmosphere_.density_slugft3);
     air_.wind_fps = r.wind_fps;
-    const double g = rad(r.gamma_deg), psi = rad(r.psi_deg);
-    air_velocity_runway_ = tas_ * Eigen::Vector3d(std::cos(g) * std::cos(psi), std::cos(g) * std::sin(psi),
+    const double g = rad(r.gamma_deg), path = rad(r.psi_deg + r.gamma_h_deg);
+    air_velocity_runway_ = tas_ * Eigen::Vector3d(std::cos(g) * std::cos(path), std::cos(g) * std::sin(path),
                                                   -std::sin(g));
   }
 

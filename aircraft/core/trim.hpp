@@ -22,6 +22,9 @@ struct TrimRequest {
   double gamma_deg = 0;   // GAMVIC, relative to the air mass
   double flaps_deg = 0;   // DFIC
   double psi_deg = 0;     // PSIIC, from the runway x axis
+  // GAMHIC: the air path's horizontal angle from the heading (+ right). Not zero, the aircraft flies
+  // in a steady sideslip of about this angle, its track (in still air) PSIIC + GAMHIC.
+  double gamma_h_deg = 0;
   double x_ft = 0, y_ft = 0;  // XIC, YIC
   std::optional<bool> gear_down;  // IWEEL; default: down with flaps out, up when clean (Table 4.2)
   Eigen::Vector3d wind_fps = Eigen::Vector3d::Zero();  // steady wind, runway axes

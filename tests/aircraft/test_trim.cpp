@@ -83,6 +83,25 @@ TEST_CASE("the lateral trims balance the propeller torque, and a crosswind is fl
   CHECK(deg(std::atan2(ground.y(), ground.x())) == Approx(deg(std::atan2(-15, 122.9 * std::cos(rad(6))))).margin(0.01));
 }
 
+// Tables 4.5/4.6: PSIIC 62.7 with GAMHIC -2.7, the air path 2.7 deg left of the nose.
+TEST_CASE("GAMHIC turns the air path from the heading: a steady sideslip along PSIIC + GAMHIC", "[trim]") {
+  TrimRequest r = request(72.05, 2100, 0, 40);
+  r.psi_deg = 62.7;
+  r.gamma_h_deg = -2.7;
+  const TrimResult t = trim(model(true), r);
+  CHECK(t.residual.cwiseAbs().maxCoeff() < 1e-9);
+  const Eigen::Vector3d ground = t.state.body.attitude() * Eigen::Vector3d(t.state.body.velocity());
+  CHECK(deg(std::atan2(ground.y(), ground.x())) == Approx(60.0).margin(1e-9));
+  // The relative wind from the left of the nose: a negative sideslip of about the angle, held by bank,
+  // aileron and rudder.
+  CHECK(t.beta_deg < -2.5);
+  CHECK(t.beta_deg > -2.8);
+  CHECK(t.phi_deg < 0);
+  TrimRequest straight = r;
+  straight.gamma_h_deg = 0;
+  CHECK(std::abs(trim(model(true), straight).beta_deg) < 0.01);
+}
+
 TEST_CASE("trimming is reproducible bit for bit", "[trim]") {
   const TrimResult a = trim(model(true), request(72.05, 2160, 0, 40));
   const TrimResult b = trim(model(true), request(72.05, 2160, 0, 40));

@@ -1,14 +1,19 @@
 // The report's example decks run by the built `sharp` (docs/decks.md): Example 1's trim print-out
 // and Example 2's dynamic print against the values the report prints, `sharp convert` round trips,
-// Examples 4 and 5 failing on exactly the cells that do not exist yet.
+// Examples 4 and 5 engaging full auto on the stored trajectory.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "avionics-fixed/program.hpp"
+#include "deck/convert.hpp"
+#include "deck/deck.hpp"
+#include "harness/scenario.hpp"
 #include "tests/support/sharp_process.hpp"
 
 namespace {
@@ -125,15 +130,124 @@ TEST_CASE("sharp convert gives a scenario that runs to identical results", "[dec
   }
 }
 
-TEST_CASE("Examples 4 and 5 parse and name the cells that do not exist yet", "[deck][cli]") {
+namespace {
+
+int occurrences(const std::string& out, const std::string& text) {
+  int n = 0;
+  for (std::size_t at = out.find(text); at != std::string::npos; at = out.find(text, at + 1)) ++n;
+  return n;
+}
+
+// The value the last 1819A print-out (PRNT 4) gives a cell: "NAME  cell  value  octal".
+double avionics(const std::string& out, const std::string& name) {
+  const std::size_t print = out.rfind("1819A VARIABLES");
+  REQUIRE(print != std::string::npos);
+  std::size_t at = out.find(name + " ", print);
+  while (at != std::string::npos && out[at - 1] != ' ' && out[at - 1] != '\n') at = out.find(name + " ", at + 1);
+  REQUIRE(at != std::string::npos);
+  std::istringstream in(out.substr(at + name.size(), 40));
+  double cell = 0, value = 0;
+  in >> cell >> value;
+  return value;
+}
+
+// The waypoint cells a scenario sets (INWP, IWPTI(1), IWPXI(i) ...), by name.
+std::map<std::string, double> waypoint_cells(const sharp::harness::Scenario& s) {
+  std::map<std::string, double> out;
+  for (const sharp::harness::CellValue& c : s.cells)
+    if (c.cell.starts_with("IWP") || c.cell == "INWP") out[c.cell] = c.value;
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("Examples 4 and 5 fly full auto on the stored trajectory, capturing waypoints 4 and 3", "[deck][cli]") {
   const Scratch s("deck-4d");
-  for (const char* name : {"example4-4d-tacan.deck", "example5-4d-mls.deck"}) {
+  const std::string print = "\n[[print]]\nwhat = \"avionics\"\nphase = \"operate\"\ntime_s = 4\n";
+  for (const auto& [name, waypoint] : {std::pair{"example4-4d-tacan", 4}, std::pair{"example5-4d-mls", 3}}) {
     INFO(name);
-    const auto r = s.sharp(fmt::format("run {}", deck(name)));
-    CHECK(r.exit_code == 1);
-    CHECK(r.err.find("IST(389) is not a cell of the STL common block") != std::string::npos);
-    CHECK(r.err.find("A(234) GAMHIC") != std::string::npos);
+    const auto c = s.sharp(fmt::format("convert {} -o '{}'", deck(fmt::format("{}.deck", name)), s.path("s.toml").string()));
+    REQUIRE(c.exit_code == 0);
+    const auto a = s.sharp(fmt::format("run {}", deck(fmt::format("{}.deck", name))));
+    const auto b = s.sharp(fmt::format("run '{}'", s.path("s.toml").string()));
+    INFO(a.err);
+    REQUIRE(a.exit_code == 0);
+    REQUIRE(b.exit_code == 0);
+    CHECK(a.out == b.out);  // the deck and its scenario: the same flight, the same print-outs
+    CHECK(a.err.find("the 4D guidance flies EBLOCK's stored trajectory (5 waypoints") != std::string::npos);
+    CHECK(a.out.find(fmt::format("DATA INPUT TO IST(389)   COMMON =  0.{}000E 01  ICP", waypoint)) != std::string::npos);
+    CHECK(a.out.find("DATA INPUT TO IST(144)   COMMON =  0.7000E 01  IG4DCP") != std::string::npos);
+    CHECK(a.out.find("DATA INPUT TO IST(1580)  COMMON =  0.5000E 01  INWP") != std::string::npos);
+    // PRNT 3 after the I.C. cycles and after OPRN 4.0.
+    CHECK(occurrences(a.out, "C-8 INITIAL CONDITION PRINTOUT") == 2);
+    // FULL AUTO pressed at MODEIL's tenth cycle: 4D on both axes and the speed, on the line arriving
+    // at the waypoint captured, the report's rule met.
+    const std::string t = sharp::test::read_file(s.path("s.toml")) + print;
+    const auto p = s.sharp(fmt::format("run '{}'", s.write("p.toml", t).string()));
+    REQUIRE(p.exit_code == 0);
+    CHECK(avionics(p.out, "IPMODE") == 1);
+    CHECK(avionics(p.out, "IRMODE") == 1);
+    CHECK(avionics(p.out, "IATENG") == 4);
+    CHECK(avionics(p.out, "ICP") == waypoint);
+    CHECK(avionics(p.out, "IG4WP") == waypoint);
+    CHECK(avionics(p.out, "IG4CPF") == 0);
+    CHECK(std::abs(avionics(p.out, "IG4DS")) < 150);  // the phantom started at the aircraft
   }
+}
+
+TEST_CASE("the stored trajectory passes the [[waypoint]] reader's checks and ends on the -6 deg final", "[deck]") {
+  const std::vector<sharp::harness::Waypoint>& stored = sharp::stoland::program().stored_trajectory;
+  REQUIRE(stored.size() == 5);
+  std::string text = "name = \"stored\"\nduration_s = 1\n[trim]\nveq_kt = 72\nheight_ft = 2150\n";
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    const sharp::harness::Waypoint& w = stored[i];
+    text += fmt::format("\n[[waypoint]]\nx_ft = {}\ny_ft = {}\nh_ft = {}\nspeed_kt = {}\nvmin_kt = {}\nvmax_kt = {}\n", w.x_ft,
+                        w.y_ft, w.h_ft, w.speed_kt, w.vmin_kt, w.vmax_kt);
+    if (i == 0) text += "time_s = 0\n";
+    else if (i + 1 < stored.size()) text += fmt::format("radius_ft = {}\n", w.radius_ft);
+  }
+  const auto parsed = sharp::harness::parse_scenario(text, "stored.toml");  // a fault throws at its waypoint
+  CHECK(waypoint_cells(parsed).size() == 2 + 7 * stored.size());
+  // The last two: the centreline, the glide-path intercept point of full-auto-tacan.toml, and the
+  // height of the -6 deg path over the path between them (the turn's half arc and the straight).
+  const sharp::harness::Trajectory t = sharp::harness::trajectory(stored, 0);
+  REQUIRE(t.fault == sharp::harness::WaypointFault::none);
+  const auto& last = stored.back();
+  const auto& fix = stored[stored.size() - 2];
+  CHECK(last.x_ft == -23);
+  CHECK(last.y_ft == 0);
+  CHECK(last.h_ft == 0);
+  CHECK(fix.y_ft == 0);
+  const double path = t.points.back().along_ft - t.points[stored.size() - 2].along_ft;
+  CHECK(fix.h_ft == Approx(path * std::tan(6 * 3.14159265358979 / 180)).margin(1));
+  // Section 4.2's rule for both decks' starts: Example 5 (ICP 3) 1000 ft behind waypoint 2 along the
+  // line 2-3, Example 4 (ICP 4) behind waypoint 3 along 3-4.
+  const auto behind = [&](double x, double y, int w) {
+    const auto& a = stored[static_cast<std::size_t>(w - 2)];
+    const auto& b = stored[static_cast<std::size_t>(w - 1)];
+    const double length = std::hypot(b.x_ft - a.x_ft, b.y_ft - a.y_ft);
+    return -((x - a.x_ft) * (b.x_ft - a.x_ft) + (y - a.y_ft) * (b.y_ft - a.y_ft)) / length;
+  };
+  CHECK(behind(-15000, -11100, 3) >= 1000);
+  CHECK(behind(-13970, -22600, 4) >= 1000);
+}
+
+TEST_CASE("a deck that flies 4D without waypoints gets the stored trajectory; one with its own keeps them", "[deck]") {
+  const auto cells = [](const std::string& text) {
+    return waypoint_cells(sharp::deck::to_scenario(sharp::deck::parse_deck(text, "d.deck"), sharp::stoland::program()).scenario);
+  };
+  const double x1 = sharp::stoland::program().stored_trajectory[0].x_ft;
+  for (const std::string deck : {"QUALIFY MODEIL$$; AT 10; IF %=10; SET ID(2)=-1\n", "UDAT\n3 389 3\n/\n",
+                                 "UDAT\n3 144 7\n/\n"}) {
+    INFO(deck);
+    const auto c = cells(deck);
+    CHECK(c.at("INWP") == 5);
+    CHECK(c.at("IWPXI(1)") == x1);
+  }
+  const auto own = cells("UDAT\n3 389 2\n3 1580 2\n/\n");
+  CHECK(own.at("INWP") == 2);
+  CHECK(!own.contains("IWPXI(1)"));
+  CHECK(cells("UDAT\n3 1309 -1\n/\n").empty());
 }
 
 TEST_CASE("a bad deck exits non-zero with file:line:column", "[deck][cli]") {

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "aircraft/environment/airfield.hpp"
 #include "avionics-fixed/program.hpp"
 #include "deck/convert.hpp"
 #include "deck/deck.hpp"
@@ -84,7 +85,7 @@ TEST_CASE("deck syntax errors name the place and what was expected", "[deck]") {
 TEST_CASE("deck conversion errors name the cell, the routine or the card", "[deck]") {
   CHECK(has(convert_fault("DATA\n1 999 1\n/\n"), "d.deck:2:1: A(999) is not a cell the report names"));
   CHECK(has(convert_fault("UDAT\n1 10 800\n/\n"), "d.deck:2:1: BT(10) THP (port engine thrust (lb)) is computed by the model"));
-  CHECK(has(convert_fault("UDAT\n3 389 4\n/\n"), "d.deck:2:1: IST(389) is not a cell of the STL common block"));
+  CHECK(has(convert_fault("UDAT\n3 390 4\n/\n"), "d.deck:2:1: IST(390) is not a cell of the STL common block"));
   CHECK(has(convert_fault("QUALIFY NOSUCH$$; AT 1; IF %=2; SET ID(2)=-1\n"),
             "d.deck:1:9: QUALIFY names NOSUCH, which is not a routine of the program (known: "));
   CHECK(has(convert_fault("QUALIFY MODEIL$$; AT 1; IF %=2; SET IFOO=-1\n"), "d.deck:1:37: the STL common block has no cell IFOO"));
@@ -124,6 +125,41 @@ TEST_CASE("the conversion maps the cells to the trim, the STL block and the outp
   REQUIRE(s.outputs.prints.size() == 2);
   CHECK(s.outputs.prints[1].kind == harness::PrintKind::avionics);
   CHECK(s.outputs.prints[1].time_s == 3);
+}
+
+// Appendix B-2's navaid noise parameters (BT 51-62), the wind's direction (BT 48, 50), the runway's
+// height HRWYIC A(170) and the horizontal path angle GAMHIC A(234) of Tables 4.5/4.6.
+TEST_CASE("the navaid noise parameters, the wind's direction and the field's height map to the scenario", "[deck]") {
+  const auto convert = [](const std::string& cards) {
+    return deck::to_scenario(deck::parse_deck("DATA\n1 238 72.15\n1 241 600\n" + cards + "/\n", "d.deck"),
+                             stoland::program())
+        .scenario;
+  };
+  const harness::Scenario s = convert("1 170 100\n1 234 -2.7\n");
+  CHECK(s.environment.runway_elevation_ft == 100);
+  CHECK(s.trim.gamma_h_deg == -2.7);
+  const harness::Scenario n = deck::to_scenario(deck::parse_deck("UDAT\n1 51 12\n1 54 0.1\n1 62 0.5\n1 61 80\n1 48 "
+                                                                 "1.5707963267948966\n/\n",
+                                                                 "d.deck"),
+                                                stoland::program())
+                                  .scenario;
+  const auto& terms = n.environment.errors.terms;
+  CHECK(terms.at("mls.dme.bias_ft") == 12);
+  CHECK(terms.at("mls.azimuth.bias_deg") == 0.1);
+  CHECK(terms.at("tacan.sigc_deg") == 0.5);
+  CHECK(terms.at("tacan.dmeb_ft") == 80);
+  CHECK(n.environment.wind_from_deg == Approx(270));  // blowing to the east: from the west
+  const harness::Scenario a = deck::to_scenario(deck::parse_deck("UDAT\n1 50 0.5235987755982988\n/\n", "d.deck"),
+                                                stoland::program())
+                                  .scenario;
+  CHECK(a.environment.wind_from_deg ==
+        Approx(30 + aircraft::environment::stoland_airfield().runway_heading_mag_rad * 180 / 3.141592653589793));
+  CHECK(has(convert_fault("UDAT\n1 62 -0.5\n/\n"),
+            "d.deck:2:1: BT(62) SIGC = -0.5: TACAN noise parameter: sigma of the bearing noise (deg) is at least 0 deg"));
+  CHECK(has(convert_fault("UDAT\n1 48 1\n1 50 1\n/\n"),
+            "d.deck:3:1: BT(50) AMWP gives the wind's direction again (the first at line 2)"));
+  CHECK(has(convert_fault("DATA\n1 170 20000\n/\n"),
+            "d.deck:2:1: A(170) HRWYIC = 20000: the runway is -1400 to 15000 ft above sea level"));
 }
 
 TEST_CASE("a converted scenario reads back to the same scenario", "[deck]") {

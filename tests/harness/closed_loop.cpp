@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string>
 
+#include "aircraft/core/trim.hpp"
 #include "avionics-fixed/program.hpp"
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
@@ -153,4 +154,44 @@ TEST_CASE("configuration faults are reported clearly", "[closed loop]") {
   Scenario trim = attitude_hold(1.0);
   trim.trim.veq_kt = 20;  // below the stall
   CHECK_THROWS_AS(run(stoland::program(), trim), Error);
+}
+
+// HRWYIC (Table 4.5's A(170) = 100): the runway above sea level. The aircraft flies the same heights
+// above the runway in thinner air, its altimeter reads the pressure altitude, and UTIL2 sends the
+// runway's altitude IRNALT, which COMFIL takes from the baro height.
+TEST_CASE("a runway above sea level moves the altimeter and IRNALT, not the heights", "[closed loop]") {
+  const auto scenario = [](double elevation_ft) {
+    return parse_scenario(R"toml(
+name = "field"
+duration_s = 0.5
+[trim]
+veq_kt = 72
+height_ft = 2100
+flaps_deg = 40
+[environment]
+runway_elevation_ft = )toml" + std::to_string(elevation_ft) + R"toml(
+[configs]
+fixed = "fixed"
+)toml",
+                          "field.toml");
+  };
+  const Scenario at_sea = scenario(0), at_field = scenario(100);
+  const RunResult sea = run(stoland::program(), at_sea), field = run(stoland::program(), at_field);
+  const ConfigRun& a = config(sea, "fixed");
+  const ConfigRun& b = config(field, "fixed");
+  const std::size_t n = field.cell_names.size();
+  CHECK(b.at(0, column(field, "IRNALT"), n) == 100);
+  CHECK(a.at(0, column(sea, "IRNALT"), n) == 0);
+  CHECK(b.at(0, column(field, "IZCG"), n) - a.at(0, column(sea, "IZCG"), n) == Approx(100).margin(1));
+  // COMFIL's baro height, IZCG - IRNALT, is the same height above the runway.
+  CHECK(b.at(9, column(field, "IHNAV"), n) == Approx(a.at(9, column(sea, "IHNAV"), n)).margin(1));
+  // The same equivalent airspeed in thinner air is a faster true airspeed.
+  aircraft::TrimRequest request;
+  request.veq_kt = 72;
+  request.height_ft = 2100;
+  request.flaps_deg = 40;
+  aircraft::AircraftConfig high;
+  high.runway_elevation_ft = 100;
+  CHECK(aircraft::trim(aircraft::AircraftModel(high), request).true_airspeed_fps >
+        aircraft::trim(aircraft::AircraftModel(aircraft::AircraftConfig{}), request).true_airspeed_fps);
 }

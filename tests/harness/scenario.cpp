@@ -176,6 +176,21 @@ navaid_outage_s = [180.0, 240.5]
             "s.toml:8:24: 'navaid_outage_s' must be a number") != std::string::npos);
 }
 
+// Tables 4.5/4.6: HRWYIC A(170) and GAMHIC A(234) (docs/decks.md).
+TEST_CASE("the runway's elevation and the air path's horizontal angle are read, checked and written back", "[scenario]") {
+  std::string text(kMinimal);
+  text.insert(text.find("[trim]\n") + 7, "gamma_h_deg = -2.7\n");
+  const Scenario s = parse_scenario(text + "[environment]\nrunway_elevation_ft = 100\n", "field.toml");
+  CHECK(s.trim.gamma_h_deg == -2.7);
+  CHECK(s.environment.runway_elevation_ft == 100);
+  const Scenario back = parse_scenario(write_scenario(s), "back.toml");
+  CHECK(back.trim.gamma_h_deg == -2.7);
+  CHECK(back.environment.runway_elevation_ft == 100);
+  CHECK(write_scenario(parse_scenario(kMinimal, "none.toml")).find("runway_elevation_ft") == std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[environment]\nrunway_elevation_ft = 20000\n").find(
+            "s.toml:8:23: runway_elevation_ft is the runway above sea level, -1400 to 15000 ft") != std::string::npos);
+}
+
 TEST_CASE("a configuration's own cells are read, checked and written back", "[scenario]") {
   const Scenario s = parse_scenario(std::string(kMinimal) + R"toml(
 [configs]

@@ -250,6 +250,51 @@ TEST_CASE("G4DBEG's along-path position is each waypoint's station at the midpoi
   }
 }
 
+constexpr double kFrame = 0.05;  // s
+constexpr double kFlag = -1;     // a set discrete
+
+// Section 4.2's rule on the shipped path: the aircraft on the line arriving at waypoint 3 (the base
+// leg, 72 kt from waypoint 1 to 3), `behind` ft before its start at waypoint 2.
+Floats capturing(int waypoint, double behind) {
+  Floats f = float_trajectory();
+  const double c = at(f, element(cell::IWPCI, 2)) / kDegPerRad;
+  place(f, at(f, element(cell::IWPXI, 2)) - behind * std::cos(c), at(f, element(cell::IWPYI, 2)) - behind * std::sin(c), 1800);
+  at(f, cell::ICP.number) = waypoint;
+  g4dbeg().floating(f);
+  return f;
+}
+
+TEST_CASE("G4DBEG captures ICP's waypoint with the phantom at the aircraft, and flags a start against the rule", "[g4dbeg]") {
+  const Floats met = capturing(3, 1500);
+  CHECK(at(met, cell::IG4WP.number) == 3);
+  CHECK(at(met, cell::IG4ARC.number) == 0);
+  CHECK(at(met, cell::IG4CPF.number) == 0);
+  CHECK(at(met, cell::IG4EY.number) == Approx(0).margin(1e-6));
+  // 72 kt from waypoint 1 to 3: the schedule's time puts the phantom where the aircraft is.
+  CHECK(at(met, cell::IG4DS.number) == Approx(0).margin(1e-3));
+  CHECK(at(met, cell::IG4SPH.number) == Approx(at(met, cell::IG4SAC.number)).margin(1e-3));
+  // The clock after the frame: when a 72-kt phantom from waypoint 1 reaches the aircraft's station.
+  const double reach = (at(met, cell::IG4SAC.number) - at(met, element(cell::IWPLI, 1))) / (72 * kFtPerSecondPerKt);
+  CHECK(at(met, cell::IG4TIM.number) == Approx(at(met, element(cell::IWPTI, 1)) + reach + kFrame).margin(1e-6));
+  // 1000 ft behind is the rule's least; 999 ft is short of it; the rule is not asked for with ICP 0.
+  CHECK(at(capturing(3, 1000.5), cell::IG4CPF.number) == 0);
+  CHECK(at(capturing(3, 999), cell::IG4CPF.number) == kFlag);
+  CHECK(at(capturing(3, 999), cell::IG4WP.number) == 3);  // flagged, and flown
+  // On the line arriving at waypoint 2, 2970 ft past its start: the rule not met.
+  CHECK(at(capturing(2, 1500), cell::IG4WP.number) == 2);
+  CHECK(at(capturing(2, 1500), cell::IG4CPF.number) == kFlag);
+  // Beyond the end of the line arriving at 3 the first frame sequences on: not the capture asked for.
+  CHECK(at(capturing(3, -19000), cell::IG4ARC.number) == kFlag);  // waypoint 3's arc
+  CHECK(at(capturing(3, -19000), cell::IG4CPF.number) == kFlag);
+  const Floats none = capturing(0, 1500);
+  CHECK(at(none, cell::IG4WP.number) == 2);
+  CHECK(at(none, cell::IG4CPF.number) == 0);
+  CHECK(at(none, cell::IG4TIM.number) == Approx(at(none, element(cell::IWPTI, 1)) + kFrame));
+  const Floats beyond = capturing(6, 1500);  // 5 waypoints
+  CHECK(at(beyond, cell::IG4WP.number) == 2);
+  CHECK(at(beyond, cell::IG4CPF.number) == kFlag);
+}
+
 TEST_CASE("G4DBEG's phantom follows the schedule's constant acceleration every 10 s", "[g4dbeg]") {
   Floats f = float_trajectory();
   place(f, at(f, element(cell::IWPXI, 1)), at(f, element(cell::IWPYI, 1)), 2100);
@@ -445,7 +490,7 @@ TEST_CASE("G4DBEG's listing lies in its part of bank 5, with its 36-bit work wor
     CHECK(r.entry >= 050000);
     CHECK(r.last <= 053777);
   }
-  CHECK(routines == 9);
+  CHECK(routines == 10);
 }
 
 TEST_CASE("G4DBEG's listing agrees to the bit with the fixed form", "[g4dbeg]") {
@@ -469,6 +514,25 @@ TEST_CASE("G4DBEG's listing agrees to the bit with the fixed form", "[g4dbeg]") 
     }
     CHECK(sequenced == 6);  // the first frame's, then the five of the path
     CHECK(timing.updates == (timing.frames + 199) / 200);
+  }
+  SECTION("first frames capturing each waypoint from behind, about and past the rule's 1000 ft") {
+    Block b = trajectory;
+    set(b, cell::IVGNAV.number, 72 * kFtPerSecondPerKt);
+    set(b, cell::IHNAV.number, 1800);
+    int flagged = 0, met = 0;
+    for (int w = 0; w <= 6; ++w)
+      for (const double behind : {-3000.0, 0.0, 998.0, 999.0, 1000.0, 1001.0, 1500.0, 9000.0}) {
+        const int from = std::clamp(w - 1, 1, 4);
+        const double c = at(f, element(cell::IWPCI, from)) / kDegPerRad;
+        set(b, cell::IXNAV.number, at(f, element(cell::IWPXI, from)) - behind * std::cos(c));
+        set(b, cell::IYNAV.number, at(f, element(cell::IWPYI, from)) - behind * std::sin(c));
+        set_counts(b, cell::ICP.number, w);
+        set_counts(b, cell::IG4WP.number, 0);
+        const Block out = check_listing(emulated, b, timing);
+        (counts(out, cell::IG4CPF.number) != 0 ? flagged : met) += 1;
+      }
+    CHECK(flagged > 0);
+    CHECK(met > 8);
   }
   SECTION("random states about the path, behind their segment so that one frame sequences through several") {
     const std::vector<Sample> path = walk(f, 5);

@@ -10,7 +10,10 @@ namespace {
 constexpr std::array kCells{
 #define DECK_CELL(COMMON, INDEX, NAME, USE, MEANING, EVIDENCE) \
   CellInfo{Common::COMMON, INDEX, #NAME, Use::USE, MEANING, EVIDENCE},
+#define DECK_TERM(COMMON, INDEX, NAME, TERM, MEANING, EVIDENCE) \
+  CellInfo{Common::COMMON, INDEX, #NAME, Use::error_term, MEANING, EVIDENCE, TERM},
 #include "deck/cells.def"
+#undef DECK_TERM
 #undef DECK_CELL
 };
 

@@ -8,9 +8,9 @@
 namespace sharp::deck {
 
 enum class Use : unsigned char {
-  trim_veq, trim_psi, trim_gamma, trim_x, trim_y, trim_height, trim_flaps, trim_gear,
+  trim_veq, trim_psi, trim_gamma, trim_gamma_h, runway_elevation, trim_x, trim_y, trim_height, trim_flaps, trim_gear,
   trim_deltrim_min, trim_deltrim_max, trim_pclp_min, trim_pclp_max, trim_theta_min, trim_theta_max,
-  wind_speed, wind_select, turbulence, dynamic_print, time_history, close_tape, blade_stop,
+  wind_speed, wind_to_mag, wind_from_runway, wind_select, turbulence, error_term, dynamic_print, time_history, close_tape, blade_stop,
   solved, accepted, computed, fixed_data, pending,
 };
 
@@ -21,6 +21,7 @@ struct CellInfo {
   Use use;
   std::string_view meaning;
   std::string_view evidence;
+  std::string_view term = {};  // error_term: the scenario's navaid error term it sets (navaid_errors.hpp)
 };
 
 std::span<const CellInfo> cell_table();

@@ -9,7 +9,9 @@
 #include "aircraft/units.hpp"
 #include "common/common_block.hpp"
 #include "deck/cells.hpp"
+#include "aircraft/environment/airfield.hpp"
 #include "harness/cells.hpp"
+#include "harness/navaid_errors.hpp"
 
 namespace sharp::deck {
 
@@ -39,6 +41,7 @@ class Converter {
     }
     finish_wind();
     finish_montecarlo();
+    finish_trajectory();
     std::stable_sort(out_.scenario.events.begin(), out_.scenario.events.end(),
                      [](const harness::Event& a, const harness::Event& b) { return a.time_s < b.time_s; });
     if (!errors_.empty()) throw SourceError(first_error_, errors_);
@@ -87,6 +90,7 @@ class Converter {
         continue;
       }
       e.set.push_back({a.cell, a.value, a.pos});
+      watch_trajectory(a.cell, a.value, a.pos);
     }
     note(q.pos, fmt::format("QUALIFY {}$$ AT {}: applied before the avionics run of operate cycle {}", q.routine,
                             q.label, q.count));
@@ -252,6 +256,13 @@ class Converter {
       case Use::trim_veq: t.veq_kt = v; return;
       case Use::trim_psi: t.psi_deg = v; return;
       case Use::trim_gamma: t.gamma_deg = v; return;
+      case Use::trim_gamma_h: t.gamma_h_deg = v; return;
+      case Use::runway_elevation:
+        if (v < harness::kLowestRunwayFt || v > harness::kHighestRunwayFt)
+          return error(c.pos, fmt::format("{} {} = {:g}: the runway is {:g} to {:g} ft above sea level", cell, info.name, v,
+                                          harness::kLowestRunwayFt, harness::kHighestRunwayFt));
+        out_.scenario.environment.runway_elevation_ft = v;
+        return;
       case Use::trim_x: t.x_ft = v; return;
       case Use::trim_y: t.y_ft = v; return;
       case Use::trim_height: t.height_ft = v; return;
@@ -265,6 +276,12 @@ class Converter {
       case Use::trim_theta_max: t.limits.theta_max_deg = v; return;
       case Use::wind_speed: vos_fps_ = v; vos_pos_ = c.pos; return;
       case Use::wind_select: return wind_select(c, cell);
+      case Use::wind_to_mag: return wind_direction(c, cell, info, v * aircraft::kDegPerRad + 180);
+      case Use::wind_from_runway:
+        return wind_direction(c, cell, info,
+                              (v + aircraft::environment::stoland_airfield().runway_heading_mag_rad) *
+                                  aircraft::kDegPerRad);
+      case Use::error_term: return error_term(c, cell, info);
       case Use::turbulence:
         if (v == 0) out_.scenario.environment.turbulence.reset();
         else out_.scenario.environment.turbulence = aircraft::environment::TurbulenceSeverity::light;
@@ -305,6 +322,25 @@ class Converter {
     iwind_ = mode;
   }
 
+  // PSIWND and AMWP are two spellings of the wind's direction: the scenario keeps one, where it comes
+  // from, from magnetic north, in [0, 360).
+  void wind_direction(const DataCard& c, const std::string& cell, const CellInfo& info, double from_deg) {
+    if (wind_direction_)
+      return error(c.pos, fmt::format("{} {} gives the wind's direction again (the first at line {})", cell, info.name,
+                                      wind_direction_->line));
+    wind_direction_ = c.pos;
+    out_.scenario.environment.wind_from_deg = std::fmod(std::fmod(from_deg, 360.0) + 360.0, 360.0);
+  }
+
+  void error_term(const DataCard& c, const std::string& cell, const CellInfo& info) {
+    const harness::ErrorTerm* term = harness::find_error_term(info.term);
+    if (!term) throw Error(fmt::format("deck cell {} names the error term {}, which no navaid has", cell, info.term));
+    if (c.value < term->floor)
+      return error(c.pos, fmt::format("{} {} = {:g}: {} is at least {:g} {}", cell, info.name, c.value, info.meaning,
+                                      term->floor, term->unit));
+    out_.scenario.environment.errors.terms[std::string(info.term)] = c.value;
+  }
+
   void finish_wind() {
     harness::EnvironmentChoice& e = out_.scenario.environment;
     if (iwind_ == 2) {
@@ -319,11 +355,12 @@ class Converter {
     const common::CommonBlock& block = *program_.block;
     if (!block.covering(c.index))
       return error(c.pos, fmt::format("IST({}) is not a cell of the STL common block: no routine of this program "
-                                      "names it (the 4D guidance cells come with issue 8)",
+                                      "names it",
                                       c.index));
     if (const std::string fault = mode_switch_fault(*block.covering(c.index), c.index, c.value); !fault.empty())
       return error(c.pos, fault);
     const std::string name = harness::cell_name(block, c.index);
+    watch_trajectory(name, c.value, c.pos);
     if (!operating_) {  // a cell set twice keeps its last value, as a scenario file's [stl] table can only say
       std::vector<harness::CellValue>& cells = out_.scenario.cells;
       std::erase_if(cells, [&](const harness::CellValue& v) { return v.cell == name; });
@@ -334,6 +371,23 @@ class Converter {
     e.time_s = time_s_;
     e.set.push_back({name, c.value, c.pos});
     out_.scenario.events.push_back(std::move(e));
+  }
+
+  // A deck that flies the 4D guidance (sets a cell of G4DBEG or the 4D autopilot, IG4..., the capture's
+  // ICP, or presses FULL AUTO, ID(2)) and loads no waypoints flies EBLOCK's stored trajectory.
+  void watch_trajectory(std::string_view cell, double value, const SourcePos& pos) {
+    const bool four_d = cell.starts_with("IG4") || cell == "ICP" || (cell == "ID(2)" && value != 0);
+    if (four_d && !four_d_) four_d_ = pos;
+    if (cell.starts_with("IWP") || cell == "INWP") waypoints_given_ = true;
+  }
+
+  void finish_trajectory() {
+    const std::vector<harness::Waypoint>& stored = program_.stored_trajectory;
+    if (!four_d_ || waypoints_given_ || stored.empty()) return;
+    harness::append_waypoint_cells(stored, std::nullopt, *four_d_, std::vector<SourcePos>(stored.size(), *four_d_),
+                                   out_.scenario.cells);
+    note(*four_d_, fmt::format("the 4D guidance flies EBLOCK's stored trajectory ({} waypoints, docs/decks.md "
+                               "\"Examples 4 and 5\"): the deck loads none", stored.size()));
   }
 
   // IMDSWT(1,j) is a mode number, IMDSWT(2,j) the iteration that presses it (B-3, docs/routines.md
@@ -364,10 +418,12 @@ class Converter {
   bool operating_ = false, trimmed_ = false, ended_ = false;
   int iwind_ = 1;
   double vos_fps_ = 0;
+  std::optional<SourcePos> wind_direction_;
   SourcePos vos_pos_;
   std::optional<Loop> loop_;
   std::optional<StatPoints> stat_;
-  std::optional<SourcePos> first_disp_, wind_varied_;
+  std::optional<SourcePos> first_disp_, wind_varied_, four_d_;
+  bool waypoints_given_ = false;
   std::vector<Varied> varied_;
 };
 

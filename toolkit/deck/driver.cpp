@@ -68,6 +68,10 @@ class Driver final : public harness::FlightWatch {
                                 {Use::trim_x, t.x_ft},     {Use::trim_y, t.y_ft},      {Use::trim_height, t.height_ft},
                                 {Use::trim_flaps, t.flaps_deg}};
     for (const EchoField& f : fields) echo_line(*cell_for(f.use), fortran_e(f.value));
+    // A deck that gives them sets them; at zero they are the defaults and are left out.
+    if (t.gamma_h_deg != 0) echo_line(*cell_for(Use::trim_gamma_h), fortran_e(t.gamma_h_deg));
+    if (const double h = scenario_.environment.runway_elevation_ft; h != 0)
+      echo_line(*cell_for(Use::runway_elevation), fortran_e(h));
     if (t.gear_down) echo_line(*cell_for(Use::trim_gear), *t.gear_down ? "1" : "0");
     std::vector<std::pair<int, const harness::CellValue*>> cells;  // in cell order, as a scenario file has no other
     for (const harness::CellValue& c : scenario_.cells)

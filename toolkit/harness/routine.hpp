@@ -12,6 +12,7 @@
 #include "fixed/policy.hpp"
 #include "fixed/variable.hpp"
 #include "harness/form.hpp"
+#include "harness/waypoints.hpp"
 #include "word/word.hpp"
 
 namespace sharp::common {
@@ -130,6 +131,9 @@ struct Program {
   std::vector<std::pair<int, double>> block_data;
   // The discrete INPUT sets when the aircraft reaches the touchdown cut-off: the run ends there.
   std::string_view terminate_cell;
+  // The reference trajectory of EBLOCK, for a job deck that flies the 4D guidance without waypoints
+  // (docs/decks.md); waypoint 1 at 0 s.
+  std::vector<Waypoint> stored_trajectory;
 
   const RoutineSpec* find(std::string_view name) const;
   const RoutineSpec& routine(std::string_view name) const;  // sharp::Error naming the known ones

@@ -292,7 +292,8 @@ RunResult run(const Program& program, const Scenario& scenario, const RunOptions
   for (const Event& e : scenario.events) events.push_back(resolve(block, e.set));
   const int terminate = program.terminate_cell.empty() ? 0 : find_cell(block, program.terminate_cell).value_or(0);
 
-  const aircraft::AircraftConfig aircraft_config;
+  aircraft::AircraftConfig aircraft_config;
+  aircraft_config.runway_elevation_ft = scenario.environment.runway_elevation_ft;
   const aircraft::AircraftModel model(aircraft_config);
   aircraft::TrimResult trim;
   try {

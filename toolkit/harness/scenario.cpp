@@ -104,7 +104,8 @@ class Reader {
 
 void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& trim, bool& in_wind) {
   r.keys(t,
-         {"veq_kt", "height_ft", "gamma_deg", "flaps_deg", "psi_deg", "x_ft", "y_ft", "gear_down", "max_iterations",
+         {"veq_kt", "height_ft", "gamma_deg", "gamma_h_deg", "flaps_deg", "psi_deg", "x_ft", "y_ft", "gear_down",
+          "max_iterations",
           "deltrim_min_rad", "deltrim_max_rad", "pclp_min_deg", "pclp_max_deg", "theta_min_deg", "theta_max_deg",
           "in_wind"},
          "[trim]");
@@ -127,6 +128,7 @@ void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& tri
   r.number(t, "gamma_deg", trim.gamma_deg);
   r.number(t, "flaps_deg", trim.flaps_deg);
   r.number(t, "psi_deg", trim.psi_deg);
+  r.number(t, "gamma_h_deg", trim.gamma_h_deg);
   r.number(t, "x_ft", trim.x_ft);
   r.number(t, "y_ft", trim.y_ft);
   r.boolean(t, "gear_down", trim.gear_down);
@@ -143,7 +145,8 @@ std::array<double, 2> read_window(const Reader& r, const toml::node& n, std::str
 
 void read_environment(const Reader& r, const toml::table& t, EnvironmentChoice& e) {
   using aircraft::environment::TurbulenceSeverity;
-  r.keys(t, {"turbulence", "wind_kt", "wind_from_deg", "navaid_outage_s", "mls", "tacan", "vor", "sensors", "ils"},
+  r.keys(t, {"turbulence", "wind_kt", "wind_from_deg", "runway_elevation_ft", "navaid_outage_s", "mls", "tacan", "vor",
+             "sensors", "ils"},
          "[environment]");
   if (const auto s = r.string(t, "turbulence")) {
     if (*s == "none") e.turbulence.reset();
@@ -155,6 +158,10 @@ void read_environment(const Reader& r, const toml::table& t, EnvironmentChoice& 
   r.number(t, "wind_kt", e.wind_kt);
   if (e.wind_kt < 0) r.fail(*t.get("wind_kt"), "wind_kt is a speed, 0 or more");
   r.number(t, "wind_from_deg", e.wind_from_deg);
+  r.number(t, "runway_elevation_ft", e.runway_elevation_ft);
+  if (e.runway_elevation_ft < kLowestRunwayFt || e.runway_elevation_ft > kHighestRunwayFt)
+    r.fail(*t.get("runway_elevation_ft"), fmt::format("runway_elevation_ft is the runway above sea level, {:g} to {:g} ft",
+                                                      kLowestRunwayFt, kHighestRunwayFt));
   if (const toml::node* n = t.get("navaid_outage_s")) e.navaid_outage_s = read_window(r, *n, "navaid_outage_s");
   read_errors(t, e.errors);
 }
@@ -406,23 +413,9 @@ void read_waypoints(const Reader& r, const toml::node& node, std::vector<CellVal
     r.fail(node, fmt::format("the path is {:.0f} ft long, beyond IWPLI's {} ft", t.points.back().along_ft, kMaxPathFt));
   if (t.points.back().time_s > kMaxScheduleS)
     r.fail(node, fmt::format("the schedule ends at {:.0f} s, beyond IWPTI's {} s", t.points.back().time_s, kMaxScheduleS));
-  const SourcePos list_pos = r.pos(node);
-  cells.push_back({"INWP", static_cast<double>(waypoints.size()), list_pos});
-  if (start_s) cells.push_back({"IWPTI(1)", *start_s, r.pos(*at[0])});
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    const Waypoint& w = waypoints[i];
-    const SourcePos pos = r.pos(*at[i]);
-    const auto set = [&](std::string_view array, double value) {
-      cells.push_back({fmt::format("{}({})", array, i + 1), value, pos});
-    };
-    set("IWPXI", w.x_ft);
-    set("IWPYI", w.y_ft);
-    set("IWPZI", w.h_ft);
-    set("IWPRI", w.radius_ft);
-    set("IWPVI", w.speed_kt);
-    set("IWPVMN", w.vmin_kt);
-    set("IWPVMX", w.vmax_kt);
-  }
+  std::vector<SourcePos> positions;
+  for (const toml::node* item : at) positions.push_back(r.pos(*item));
+  append_waypoint_cells(waypoints, start_s, r.pos(node), positions, cells);
 }
 
 Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::path& file) {
@@ -540,6 +533,7 @@ void write_trim(std::string& out, const aircraft::TrimRequest& t) {
   out += fmt::format("\n[trim]\nveq_kt = {}\nheight_ft = {}\ngamma_deg = {}\nflaps_deg = {}\npsi_deg = {}\n",
                      number_text(t.veq_kt), number_text(t.height_ft), number_text(t.gamma_deg), number_text(t.flaps_deg),
                      number_text(t.psi_deg));
+  if (t.gamma_h_deg != 0) out += fmt::format("gamma_h_deg = {}\n", number_text(t.gamma_h_deg));
   out += fmt::format("x_ft = {}\ny_ft = {}\nmax_iterations = {}\n", number_text(t.x_ft), number_text(t.y_ft), t.max_iterations);
   if (t.gear_down) out += fmt::format("gear_down = {}\n", *t.gear_down);
   const aircraft::TrimLimits& l = t.limits;
@@ -565,6 +559,25 @@ void write_outputs(std::string& out, const Outputs& o) {
 
 }  // namespace
 
+void append_waypoint_cells(const std::vector<Waypoint>& waypoints, std::optional<double> start_s, const SourcePos& list,
+                           const std::vector<SourcePos>& at, std::vector<CellValue>& cells) {
+  cells.push_back({"INWP", static_cast<double>(waypoints.size()), list});
+  if (start_s) cells.push_back({"IWPTI(1)", *start_s, at[0]});
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const Waypoint& w = waypoints[i];
+    const auto set = [&](std::string_view array, double value) {
+      cells.push_back({fmt::format("{}({})", array, i + 1), value, at[i]});
+    };
+    set("IWPXI", w.x_ft);
+    set("IWPYI", w.y_ft);
+    set("IWPZI", w.h_ft);
+    set("IWPRI", w.radius_ft);
+    set("IWPVI", w.speed_kt);
+    set("IWPVMN", w.vmin_kt);
+    set("IWPVMX", w.vmax_kt);
+  }
+}
+
 std::string write_scenario(const Scenario& s) {
   std::string out = fmt::format("name = {}\n", toml_string(s.name));
   if (!s.description.empty()) out += fmt::format("description = {}\n", toml_string(s.description));
@@ -579,6 +592,8 @@ std::string write_scenario(const Scenario& s) {
                      toml_string(s.environment.turbulence ? kSeverity.at(static_cast<std::size_t>(*s.environment.turbulence)) : "none"),
                      number_text(s.environment.wind_kt));
   if (s.environment.wind_from_deg != 0) out += fmt::format("wind_from_deg = {}\n", number_text(s.environment.wind_from_deg));
+  if (s.environment.runway_elevation_ft != 0)
+    out += fmt::format("runway_elevation_ft = {}\n", number_text(s.environment.runway_elevation_ft));
   if (const auto& w = s.environment.navaid_outage_s)
     out += fmt::format("navaid_outage_s = [{}, {}]\n", number_text((*w)[0]), number_text((*w)[1]));
   out += write_errors(s.environment.errors);

@@ -14,6 +14,7 @@
 #include "aircraft/environment/turbulence.hpp"
 #include "harness/configuration.hpp"  // not avionics.hpp: the reader builds alone (tests/fuzz)
 #include "harness/navaid_errors.hpp"
+#include "harness/waypoints.hpp"
 #include "support/error.hpp"
 
 namespace sharp::harness {
@@ -44,10 +45,14 @@ struct CompareSettings {
   double navigation_from_s = 0;  // the navigation errors are measured from this operate time on
 };
 
+// The runways of the world: the Dead Sea's shore to the highest airfields, inside the standard atmosphere.
+inline constexpr double kLowestRunwayFt = -1400, kHighestRunwayFt = 15000;
+
 struct EnvironmentChoice {
   std::optional<aircraft::environment::TurbulenceSeverity> turbulence;  // none by default
   double wind_kt = 0;  // the STOLAND altitude-variable wind, its speed at 20 ft
   double wind_from_deg = 0;  // its direction at the surface, coming from, from magnetic north (nav-wind)
+  double runway_elevation_ft = 0;  // the runway above sea level (HRWYIC A(170)): the atmosphere and IRNALT
   std::optional<std::array<double, 2>> navaid_outage_s;  // every navaid lost over [start, end) of operate (nav-wind)
   NavaidErrors errors;  // [environment.mls], [environment.tacan], [environment.sensors]
 };
@@ -109,5 +114,11 @@ std::string_view phase_name(Phase phase);
 
 // The scenario as TOML that parse_scenario reads back to the same scenario (sharp convert).
 std::string write_scenario(const Scenario& scenario);
+
+// The cells a reference trajectory sets, as [[waypoint]] does: INWP at `list`, IWPTI(1) where a start
+// time is given, and each waypoint's IWPXI(i) ... IWPVMX(i) at at[i - 1] (the deck converter writes
+// the program's stored trajectory with them).
+void append_waypoint_cells(const std::vector<Waypoint>& waypoints, std::optional<double> start_s, const SourcePos& list,
+                           const std::vector<SourcePos>& at, std::vector<CellValue>& cells);
 
 }  // namespace sharp::harness
