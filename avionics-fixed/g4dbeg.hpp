@@ -230,7 +230,7 @@ bool capture(fixed::CellBlock stl, int w, const OnSegment<P>& o) {
     using Clock = fixed::value_t<decltype(IG4TIM)>;
     const PathFt<P> behind = fixed::bind_array<P>(stl::IWPLI, stl)(w - 1) - o.station;
     IG4TIM = fixed::relabel<typename Clock::scale, typename Clock::unit>(fixed::shift_left<1>(T(w - 1).read())) -
-             fixed::relabel<typename Clock::scale, typename Clock::unit>((behind * 1185_c) / speed);
+             fixed::relabel<typename Clock::scale, typename Clock::unit>((behind * kTwiceTenthsPerFtAtKt) / speed);
   }
   const bool on_it = fixed::bind<P>(stl::IG4WP, stl).read().counts() == w && fixed::bind<P>(stl::IG4ARC, stl) == 0_c;
   const PathFt<P> lead = PathFt<P>::template from_counts<kCaptureLeadFt>();
@@ -304,7 +304,7 @@ void arrival(fixed::CellBlock stl, int n) {
   const auto speed = fixed::bind<P>(stl::IG4VR, stl).read();
   if (!(0_c < speed)) return;
   auto IG4DT = fixed::bind<P>(stl::IG4DT, stl);
-  IG4DT = fixed::relabel<typename Time::scale, typename Time::unit>((fixed::bind<P>(stl::IG4DS, stl).read() * 1185_c) /
+  IG4DT = fixed::relabel<typename Time::scale, typename Time::unit>((fixed::bind<P>(stl::IG4DS, stl).read() * kTwiceTenthsPerFtAtKt) /
                                                                     (speed + speed));
   fixed::bind<P>(stl::IG4ETA, stl) = T(fixed::bind<P>(stl::IG4WP, stl).read().counts()) - IG4DT;
   fixed::bind<P>(stl::IG4ETL, stl) = T(n) - IG4DT;

@@ -44,6 +44,8 @@
 namespace sharp::avionics_fixed {
 
 inline constexpr fixed::Routine kWpintz{"WPINTZ"};
+// Feet over knots to tenths of a second, x 2: 2 x 10 x 100 / 1.68781 ft/s per kt (IWPVI is 100 per kt).
+inline constexpr fixed::Constant<1185> kTwiceTenthsPerFtAtKt{};
 
 // The waypoints a frame: the listing's worst frame of 3 is about 7 ms of the 50 ms (docs/guidance.md,
 // "The 1819A listing"), beside the autopilot and navigation's 21 ms; 30 waypoints take 10 frames.
@@ -252,7 +254,7 @@ void segment(fixed::CellBlock stl, int i, int n, const Leg<P>& in, const PathFt<
     T(i) = T(i - 1).read();
     return;
   }
-  T(i) = T(i - 1) + fixed::relabel<typename Time::scale, typename Time::unit>((run * 1185_c) / speeds);
+  T(i) = T(i - 1) + fixed::relabel<typename Time::scale, typename Time::unit>((run * kTwiceTenthsPerFtAtKt) / speeds);
 }
 
 }  // namespace detail
