@@ -291,3 +291,38 @@ TEST_CASE("a run that ends early keeps what it printed and wrote", "[deck][cli]"
   CHECK(csv.rfind("time_s,PHI,XC,THET,YC,PSI,DELCS,HC,GAMV,ALFA,VCAS,THRTE,THS\n", 0) == 0);
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 21);  // the header and 20 cycles, 0.05 .. 1.00 s
 }
+
+// [output] history_cells (docs/scenarios.md): the time history carries the named STL cells in physical
+// units after the dynamic print's columns; a name the block does not have is refused at its line.
+TEST_CASE("the time history adds the scenario's history cells", "[deck][cli]") {
+  const Scratch s("deck-history-cells");
+  const std::string head =
+      "name = \"watch\"\nduration_s = 0.5\n[trim]\nveq_kt = 72.15\nheight_ft = 2000\nflaps_deg = 40\n"
+      "[output]\ntime_history_s = 0.0\n";
+  const auto good = s.write("watch.toml", head + "history_cells = [\"ICAS\", \"IZCG\", \"ID(7)\"]\n");
+  const auto r = s.sharp(fmt::format("run '{}' --out '{}'", good.string(), s.path("out").string()));
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string csv = sharp::test::read_file(s.path("out/watch-history.csv"));
+  REQUIRE(csv.rfind("time_s,PHI,XC,THET,YC,PSI,DELCS,HC,GAMV,ALFA,VCAS,THRTE,THS,ICAS,IZCG,ID(7)\n", 0) == 0);
+  // The first row's cells: the trimmed 72.15 kt and 2000 ft (IZCG at 4 per ft) in their units.
+  std::istringstream rows(csv);
+  std::string header, first;
+  std::getline(rows, header);
+  std::getline(rows, first);
+  std::vector<std::string> fields;
+  std::stringstream split(first);
+  for (std::string f; std::getline(split, f, ',');) fields.push_back(f);
+  REQUIRE(fields.size() == 16);
+  CHECK(std::abs(std::stod(fields[13]) - 72.15) < 0.5);
+  CHECK(std::abs(std::stod(fields[14]) - 2000) < 2);
+  const auto bad = s.write("bad.toml", head + "history_cells = [\"ICAS\", \"INOPE\"]\n");
+  const auto b = s.sharp(fmt::format("run '{}' --out '{}'", bad.string(), s.path("out2").string()));
+  CHECK(b.exit_code == 1);
+  CHECK(b.err.find("bad.toml:9:17: history_cells: the program's STL common block has no cell INOPE") !=
+        std::string::npos);
+  const auto mistyped = s.write("mistyped.toml", head + "history_cells = \"ICAS\"\n");
+  const auto m = s.sharp(fmt::format("run '{}'", mistyped.string()));
+  CHECK(m.exit_code == 1);
+  CHECK(m.err.find("mistyped.toml:9:17: 'history_cells' is a list of STL cell names") != std::string::npos);
+}

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <string>
+#include <vector>
 
 #include "harness/scenario.hpp"
 #include "support/error.hpp"
@@ -214,4 +215,13 @@ ils = { default = "fixed", VHFILS = "1819", stl = { IILSSL = -1, "IZG(5)" = 2.5 
   CHECK(back.configs[0].cells[1].value == 2.5);
   CHECK(fault(std::string(kMinimal) + "[configs]\nils = { default = \"fixed\", stl = { IILSSL = \"on\" } }\n")
             .find("s.toml:8:45:") != std::string::npos);
+}
+
+TEST_CASE("the time history's cells are read and written back", "[scenario]") {
+  const Scenario s = parse_scenario(std::string(kMinimal) + "[output]\nhistory_cells = [\"IG4EH\", \"IWPGI(2)\"]\n",
+                                    "watch.toml");
+  CHECK(s.outputs.history_cells == std::vector<std::string>{"IG4EH", "IWPGI(2)"});
+  const Scenario back = parse_scenario(write_scenario(s), "again.toml");
+  CHECK(back.outputs.history_cells == s.outputs.history_cells);
+  CHECK(write_scenario(back) == write_scenario(s));
 }

@@ -262,6 +262,8 @@ json awkward_document() {
   d["trajectory_divergence"][1]["time_of_max_s"] = nullptr;
   d["configs"][1]["frames"] = 30;
   d["configs"][1]["stop"] = "aircraft below the runway at 1.5 s";
+  d["configs"][1]["touchdown"] = {{"time_s", 1.48}, {"x_ft", 311.25}, {"y_ft", -3.5}, {"sink_rate_fps", 2.964}};
+  d["configs"][2]["touchdown"] = nullptr;
   d["overflows"] = json::array();
   d["core"] = nullptr;
   d["cycles"]["configs"][0]["config"] = "a<b>&\"c',d";

@@ -111,7 +111,8 @@ TEST_CASE("a failing run with nothing to report in places still reads clearly") 
   CHECK(line_with(all, {"VERDICT: FAIL (2 failures)"}) < all.size());
   CHECK(line_with(all, {"  - fixed vs a<b>&\"c',d: I<PH>COM differs by 1 LSB"}) < all.size());
   CHECK(line_with(all, {"Overflows: none traced"}) < all.size());
-  CHECK(line_with(all, {"fixed", "all fixed (3 routines)", "30", "aircraft below the runway at 1.5 s"}) < all.size());
+  CHECK(line_with(all, {"fixed", "all fixed (3 routines)", "30", "aircraft below the runway at 1.5 s",
+                        "1.48 s, x 311.2 ft, y -3.5 ft, sink 2.96 ft/s"}) < all.size());
   CHECK(line_with(all, {"Core size: no configuration assembled for the 1819A"}) < all.size());
   CHECK(line_with(all, {"a<b>&\"c',d", "fixed: INTEGC, INTEGG; 1819: LATINT"}) < all.size());
   // The failure leads its table, with "-" where the document has null.

@@ -74,6 +74,9 @@ TEST_CASE("optional members may be left out, but not mistyped") {
   doc["configs"][0]["frames"] = -2;
   CHECK(refusal(doc) == "invalid report document: /configs/0/frames: must not be negative, found -2");
   doc = sample_document(2);
+  doc["configs"][0]["touchdown"] = {{"time_s", 1.0}, {"x_ft", "300"}, {"y_ft", 0.0}, {"sink_rate_fps", 2.0}};
+  CHECK(refusal(doc) == "invalid report document: /configs/0/touchdown/x_ft: expected a number, found string");
+  doc = sample_document(2);
   doc["core"]["banks"][1]["common"] = "20";
   CHECK(refusal(doc) == "invalid report document: /core/banks/1/common: expected an integer, found string");
   doc = sample_document(2);

@@ -59,6 +59,13 @@ class Driver final : public harness::FlightWatch {
       if (!cell) throw Error(fmt::format("the program's STL common block has no cell {}", name));
       cells_.push_back(*cell);
     }
+    for (const std::string& name : scenario.outputs.history_cells) {
+      const auto cell = harness::find_cell(block, name);
+      if (!cell)
+        throw SourceError(scenario.outputs.history_cells_pos,
+                          fmt::format("history_cells: the program's STL common block has no cell {}", name));
+      history_cells_.push_back(*cell);
+    }
   }
 
   void echo() {
@@ -253,6 +260,7 @@ class Driver final : public harness::FlightWatch {
     history_ << "time_s";
     for (const Column& c : kDynamicColumns)
       if (c.name != "TIME") history_ << ',' << c.name;
+    for (const std::string& name : scenario_.outputs.history_cells) history_ << ',' << name;
     history_ << '\n';
   }
 
@@ -260,6 +268,7 @@ class Driver final : public harness::FlightWatch {
     const auto v = dynamic_values(t, aircraft, flying);
     std::string row = fmt::format("{:.2f}", t);
     for (std::size_t i = 1; i < v.size(); ++i) row += fmt::format(",{}", v[i]);
+    for (const int cell : history_cells_) row += fmt::format(",{}", flying.avionics->get(cell));
     history_ << row << '\n';
   }
 
@@ -268,6 +277,7 @@ class Driver final : public harness::FlightWatch {
   std::ostream& out_;
   std::filesystem::path out_dir_;
   std::vector<int> cells_;  // IXCG, IYCG, IDELCS, IHCG, ITHRTE
+  std::vector<int> history_cells_;  // the scenario's [output] history_cells
   const aircraft::AircraftModel* model_ = nullptr;
   aircraft::TrimResult trim_;
   std::vector<const Print*> prints_;  // the operate-phase ones, in time order

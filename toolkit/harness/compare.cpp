@@ -431,7 +431,15 @@ json configs(const RunResult& r) {
     json forms = json::object();
     for (std::size_t i = 0; i < r.program->frame.size(); ++i)
       forms[std::string(r.program->frame[i])] = std::string(form_name(c.avionics->form(i)));
-    out.push_back({{"name", c.name}, {"forms", forms}, {"frames", c.frames}, {"stop", c.stop.empty() ? json(nullptr) : json(c.stop)}});
+    const aircraft::TouchdownRecord& t = c.touchdown;
+    const json touchdown = t.occurred ? json{{"time_s", t.time_s}, {"x_ft", t.x_ft}, {"y_ft", t.y_ft},
+                                             {"sink_rate_fps", t.sink_rate_fps}}
+                                      : json(nullptr);
+    out.push_back({{"name", c.name},
+                   {"forms", forms},
+                   {"frames", c.frames},
+                   {"stop", c.stop.empty() ? json(nullptr) : json(c.stop)},
+                   {"touchdown", touchdown}});
   }
   return out;
 }

@@ -286,7 +286,7 @@ constexpr std::array kPrintKinds{PrintKind::trim,     PrintKind::basic_commons, 
 constexpr std::array kPhases{Phase::ic, Phase::trim, Phase::operate};
 
 void read_outputs(const Reader& r, const toml::table& t, Outputs& o) {
-  r.keys(t, {"dynamic_print_s", "time_history_s", "time_history_end_s"}, "[output]");
+  r.keys(t, {"dynamic_print_s", "time_history_s", "time_history_end_s", "history_cells"}, "[output]");
   const auto time = [&](std::string_view key, std::optional<double>& out) {
     if (const toml::node* n = t.get(key)) {
       out = r.number(*n, key);
@@ -296,6 +296,15 @@ void read_outputs(const Reader& r, const toml::table& t, Outputs& o) {
   time("dynamic_print_s", o.dynamic_print_s);
   time("time_history_s", o.time_history_s);
   time("time_history_end_s", o.time_history_end_s);
+  if (const toml::node* n = t.get("history_cells")) {
+    const toml::array* list = n->as_array();
+    if (!list) r.fail(*n, "'history_cells' is a list of STL cell names");
+    for (const toml::node& cell : *list) {
+      if (!cell.is_string()) r.fail(cell, "'history_cells' is a list of STL cell names");
+      o.history_cells.emplace_back(*cell.value<std::string_view>());
+    }
+    o.history_cells_pos = r.pos(*n);
+  }
 }
 
 std::vector<Print> read_prints(const Reader& r, const toml::node& node) {
@@ -544,11 +553,16 @@ void write_trim(std::string& out, const aircraft::TrimRequest& t) {
 }
 
 void write_outputs(std::string& out, const Outputs& o) {
-  if (o.dynamic_print_s || o.time_history_s || o.time_history_end_s) {
+  if (o.dynamic_print_s || o.time_history_s || o.time_history_end_s || !o.history_cells.empty()) {
     out += "\n[output]\n";
     if (o.dynamic_print_s) out += fmt::format("dynamic_print_s = {}\n", number_text(*o.dynamic_print_s));
     if (o.time_history_s) out += fmt::format("time_history_s = {}\n", number_text(*o.time_history_s));
     if (o.time_history_end_s) out += fmt::format("time_history_end_s = {}\n", number_text(*o.time_history_end_s));
+    if (!o.history_cells.empty()) {
+      std::string list;
+      for (const std::string& c : o.history_cells) list += (list.empty() ? "" : ", ") + toml_string(c);
+      out += fmt::format("history_cells = [{}]\n", list);
+    }
   }
   for (const Print& p : o.prints) {
     out += fmt::format("\n[[print]]\nwhat = {}\nphase = {}\n", toml_string(print_kind_name(p.kind)), toml_string(phase_name(p.phase)));

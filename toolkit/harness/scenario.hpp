@@ -75,6 +75,9 @@ struct Outputs {
   std::optional<double> dynamic_print_s;
   std::optional<double> time_history_s;
   std::optional<double> time_history_end_s;
+  // STL cells the time history adds as columns, in physical units (a name, an alias or ARRAY(i)).
+  std::vector<std::string> history_cells;
+  SourcePos history_cells_pos;
 };
 
 struct Scenario {

@@ -226,6 +226,9 @@ Config read_config(const Field& f) {
   });
   if (const auto frames = f.optional_member("frames")) c.frames = frames->count();
   if (const auto stop = f.optional_member("stop")) c.stop = optional_string(*stop);
+  if (const auto touchdown = f.optional_member("touchdown"); touchdown && !touchdown->is_null())
+    c.touchdown = Touchdown{(*touchdown)["time_s"].number(), (*touchdown)["x_ft"].number(), (*touchdown)["y_ft"].number(),
+                            (*touchdown)["sink_rate_fps"].number()};
   return c;
 }
 

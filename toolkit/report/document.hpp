@@ -28,11 +28,17 @@ struct RoutineForm {
   std::string form;
 };
 
+// Where the main wheels first met the runway (or the touchdown cut-off ended the flight before them).
+struct Touchdown {
+  double time_s = 0, x_ft = 0, y_ft = 0, sink_rate_fps = 0;
+};
+
 struct Config {
   std::string name;
   std::vector<RoutineForm> forms;
   std::optional<std::int64_t> frames;  // frames it ran (optional member)
   std::optional<std::string> stop;     // why it stopped before the end (optional member)
+  std::optional<Touchdown> touchdown;  // optional member; null: the flight did not touch down
 };
 
 // Difference between two configurations in one STL cell.

@@ -92,10 +92,15 @@ std::vector<std::pair<std::string, std::string>> scenario_facts(const Document& 
 }
 
 Table configs_table(const Document& d) {
-  Table t({{"configuration"}, {"forms"}, {"frames", true}, {"stopped"}});
-  for (const auto& c : d.configs)
-    t.add({c.name, forms_summary(c), c.frames ? count(*c.frames) : "-", text_or_dash(c.stop)},
+  Table t({{"configuration"}, {"forms"}, {"frames", true}, {"stopped"}, {"touchdown"}});
+  for (const auto& c : d.configs) {
+    const std::string touchdown =
+        c.touchdown ? fmt::format("{:.2f} s, x {:.1f} ft, y {:.1f} ft, sink {:.2f} ft/s", c.touchdown->time_s,
+                                  c.touchdown->x_ft, c.touchdown->y_ft, c.touchdown->sink_rate_fps)
+                    : "-";
+    t.add({c.name, forms_summary(c), c.frames ? count(*c.frames) : "-", text_or_dash(c.stop), touchdown},
           c.stop.has_value());
+  }
   return t;
 }
 
