@@ -1,6 +1,6 @@
 // The MLS approach in the closed loop (docs/approach.md): examples/guidance/glideslope-flare.toml, the
-// glide slope from 632 ft on -6 deg with the STOLAND wind to touchdown in all three forms, and
-// PAMLS's below-600-ft check with and without LIB.GLID's version.
+// glide slope from 632 ft on -6 deg with the STOLAND wind to touchdown in all three forms, its steady
+// start trimmed in that wind, and PAMLS's below-600-ft check with and without LIB.GLID's version.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -80,6 +80,32 @@ TEST_CASE("glide slope and flare from 632 ft in the STOLAND wind land in the zon
     CHECK(c.touchdown.sink_rate_fps > 0);
     CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);
     CHECK(c.touchdown.time_s > static_cast<double>(flare) * r.frame_s);
+  }
+}
+
+TEST_CASE("trimmed in its wind the glide slope starts steady: no balloon, the pitch command inside its limit",
+          "[approach]") {
+  // Trimmed in still air the wind met the aircraft as a 25 kt step: a 7 ft balloon and ITHCOM at its
+  // -15 deg limit for 11 s (docs/approach.md, "Validation"). A foot allows the trim's residue.
+  constexpr double kBalloonFt = 1;
+  const RunResult r = run(stoland::program(), glideslope_flare());
+  const std::size_t n = r.cells.size();
+  const std::size_t command = column(r, cell::ITHCOM.number), limit = column(r, cell::ITHCML.number);
+  const auto height = static_cast<std::size_t>(
+      std::find_if(kTrajectory.begin(), kTrajectory.end(), [](const TrajectoryVariable& v) { return v.name == "height"; }) -
+      kTrajectory.begin());
+  for (const ConfigRun& c : r.configs) {
+    INFO(c.name);
+    REQUIRE(c.frames > 0);
+    double highest_ft = c.trajectory[height], margin_deg = c.at(0, limit, n);
+    for (std::size_t k = 0; k < c.frames; ++k) {
+      highest_ft = std::max(highest_ft, c.trajectory[k * kTrajectory.size() + height]);
+      margin_deg = std::min(margin_deg, c.at(k, limit, n) - std::abs(c.at(k, command, n)));
+    }
+    INFO(fmt::format("highest {:.1f} ft from {:.1f} ft; the pitch command's least margin {:.2f} deg", highest_ft,
+                     c.trajectory[height], margin_deg));
+    CHECK(highest_ft - c.trajectory[height] <= kBalloonFt);
+    CHECK(margin_deg > 0);
   }
 }
 

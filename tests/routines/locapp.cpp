@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include "aircraft/units.hpp"
 #include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program.hpp"
 #include "harness/run.hpp"
@@ -246,20 +247,28 @@ double last_heading(const ConfigRun& c) {
 
 // docs/approach.md, "Lateral approach": examples/guidance/glideslope-flare.toml from 500 ft on the
 // path, 200 ft right of the centre line on a 15 deg intercept heading (heading hold flies it until
-// the capture); LIB.GLID's PAMLS (no below-600-ft check) so that the glide slope arms too.
+// the capture); LIB.GLID's PAMLS (no below-600-ft check) so that the glide slope arms too. Trimmed in
+// the example's headwind, it lands about 60 s after the start: 75 s leaves the cut-off room.
 Scenario offset_approach() {
   Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/glideslope-flare.toml");
   s.trim.height_ft = 500;
   s.trim.x_ft = -500 / std::tan(6 * 3.14159265358979 / 180);
   s.trim.y_ft = 200;
   s.trim.psi_deg = -15;
-  s.duration_s = 60;
+  s.duration_s = 75;
   s.cells.push_back({"IGSMNH", 0, {}});
   return s;
 }
 
+// The drift angle that holds the ground track along the runway at a height: the scenario's
+// crosswind there over the airspeed (the trajectory's calibrated one: within 0.1 % of the true
+// airspeed near the ground).
+double drift_deg(const Scenario& s, double height_ft, double airspeed_kt) {
+  return aircraft::deg(std::asin(std::abs(mean_wind_fps(s, height_ft).y()) / (airspeed_kt * aircraft::kFpsPerKt)));
+}
+
 constexpr double kCentreLineFt = 30, kAlignedDeg = 2, kSinkLimitFps = 5;
-// Float against fixed: the laws' declared counts over a 50 s flight (docs/approach.md).
+// Float against fixed: the laws' declared counts over a 60 s flight (docs/approach.md).
 constexpr double kFloatYFt = 5, kFloatHeadingDeg = 0.5;
 
 }  // namespace
@@ -322,26 +331,35 @@ TEST_CASE("the glide slope and flare scenario flies the lateral MLS mode from th
 
 TEST_CASE("in a crosswind DECRAB takes the crab out below 40 ft while LOCT holds the centre line", "[locapp]") {
   // The offset flight with the STOLAND wind from 30 deg right of the runway: 7.5 kt across at 20 ft,
-  // the aircraft crabbed about 8.5 deg into it on the final.
+  // the aircraft crabbed into it by the wind's drift angle on the final (7.1 deg at the decrab height).
   Scenario s = offset_approach();
   s.environment.wind_from_deg = 30;
   const RunResult r = run(stoland::program(), s);
   const std::size_t n = r.cells.size(), decrab = column(r, cell::IDCRAB.number);
-  const auto psi = static_cast<std::size_t>(
-      std::find_if(kTrajectory.begin(), kTrajectory.end(), [](const TrajectoryVariable& v) { return v.name == "psi"; }) -
-      kTrajectory.begin());
+  const auto variable = [](std::string_view name) {
+    return static_cast<std::size_t>(
+        std::find_if(kTrajectory.begin(), kTrajectory.end(), [&](const TrajectoryVariable& v) { return v.name == name; }) -
+        kTrajectory.begin());
+  };
+  const std::size_t psi = variable("psi"), height = variable("height"), airspeed = variable("airspeed");
   constexpr double kDecrabbedDeg = 2.5;
+  // The heading is the track's drift angle plus the sideslip of the bank LOCT holds against the
+  // crosswind's shear (0.5..1 deg) and its weave (+-0.3 deg): docs/approach.md, "Lateral approach".
+  constexpr double kCrabFromDriftDeg = 1;
   for (const ConfigRun& c : r.configs) {
     INFO(c.name);
     std::size_t from = c.frames;
     for (std::size_t k = 0; k < c.frames && from == c.frames; ++k)
       if (c.at(k, decrab, n) != 0) from = k;
     REQUIRE(from < c.frames);
-    const double crab = c.trajectory[from * kTrajectory.size() + psi];
+    const double* at_decrab = &c.trajectory[from * kTrajectory.size()];
+    const double crab = at_decrab[psi], drift = drift_deg(s, at_decrab[height], at_decrab[airspeed]);
     REQUIRE(c.touchdown.occurred);
-    INFO(fmt::format("crab {:.2f} deg at the decrab height, {:.2f} deg at touchdown; y {:.1f} ft, sink {:.2f} ft/s",
-                     crab, last_heading(c), c.touchdown.y_ft, c.touchdown.sink_rate_fps));
-    CHECK(std::abs(crab) > 3 * kDecrabbedDeg);
+    INFO(fmt::format("crab {:.2f} deg at the decrab height (drift {:.2f} deg), {:.2f} deg at touchdown; y {:.1f} ft, "
+                     "sink {:.2f} ft/s",
+                     crab, drift, last_heading(c), c.touchdown.y_ft, c.touchdown.sink_rate_fps));
+    CHECK(drift > 2 * kDecrabbedDeg);
+    CHECK(std::abs(std::abs(crab) - drift) <= kCrabFromDriftDeg);
     CHECK(std::abs(last_heading(c)) <= kDecrabbedDeg);
     CHECK(std::abs(c.touchdown.y_ft) <= kCentreLineFt);
     CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);

@@ -50,10 +50,7 @@ env::EnvironmentConfig environment_config(const Scenario& s) {
 // The scenario's trim, in the mean wind at its height unless it asks for still air.
 aircraft::TrimRequest trim_request(const Scenario& s) {
   aircraft::TrimRequest request = s.trim;
-  if (s.trim_in_wind) {
-    const env::EnvironmentConfig c = environment_config(s);
-    request.wind_fps = env::WindModel(c.wind, c.airfield.runway_heading_mag_rad).at(s.trim.height_ft).wind_fps;
-  }
+  if (s.trim_in_wind) request.wind_fps = mean_wind_fps(s, s.trim.height_ft);
   return request;
 }
 
@@ -270,6 +267,11 @@ void fly(const Program& program, const Flown& f, RunResult& result, std::vector<
 }
 
 }  // namespace
+
+Eigen::Vector3d mean_wind_fps(const Scenario& s, double height_ft) {
+  const env::EnvironmentConfig c = environment_config(s);
+  return env::WindModel(c.wind, c.airfield.runway_heading_mag_rad).at(height_ft).wind_fps;
+}
 
 RunResult run(const Program& program, const Scenario& scenario, const RunOptions& options) {
   check_configs(scenario);

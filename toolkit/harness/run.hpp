@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "aircraft/core/aircraft.hpp"
 #include "aircraft/core/trim.hpp"
 #include "harness/avionics.hpp"
@@ -80,5 +82,9 @@ struct RunOptions {
 
 // sharp::Error for an impossible trim, an unknown cell or routine, or a fault in an emulated routine.
 RunResult run(const Program& program, const Scenario& scenario, const RunOptions& options = {});
+
+// The scenario's mean wind at a height above the runway (ft/s, the runway axes, z down): what its
+// aircraft meets without the turbulence, and what the trim in the wind trims in.
+Eigen::Vector3d mean_wind_fps(const Scenario& s, double height_ft);
 
 }  // namespace sharp::harness
