@@ -184,6 +184,42 @@ void ap4dlt(fixed::CellBlock stl) {
       limited((fixed::bind<P>(cell::IG4PHR, stl) - offset) - rate, fixed::bind<P>(cell::IPHHDL, stl).read());
 }
 
+namespace fourd {
+
+// The backside arrangement of the 4D vertical mode (gnc-notes C9), as ALTHLD's: from the flap
+// threshold IBKFLP on, with the 4D speed engaged (IATENG 4, set by APEXEC in full auto).
+template <fixed::policy P>
+bool backside(fixed::CellBlock stl) {
+  using SpeedMode = stl::quantity_t<stl::IATENG>::with_policy<P>;
+  const bool speed = fixed::bind<P>(stl::IATENG, stl) == SpeedMode::template from_counts<kIasSelect>();
+  return speed && fixed::bind<P>(stl::IDLFLP, stl) >= fixed::bind<P>(stl::IBKFLP, stl).read();
+}
+
+// G4DBEG's path errors where the altitude laws' P and TASS's backside throttle read them:
+// IBKHE = LIMIT(-IG4EH, 250 ft), IBKHDE = IHDTCM - V_g IWPGI (the reference's rate, V_g tan gamma_ref
+// to the small angle; IWPGI at 360 per deg is rad at 20626).
+template <fixed::policy P, class Speed>
+void path_errors(fixed::CellBlock stl, const Speed& speed, const stl::quantity_t<stl::IWPGI>::with_policy<P>& slope) {
+  using namespace fixed::literals;
+  namespace cell = sharp::stl;
+  using Altitude = stl::quantity_t<cell::IZCG>::with_policy<P>;
+  using AltitudeRate = stl::quantity_t<cell::IHDTCM>::with_policy<P>;
+  constexpr auto kErrorLimit = Altitude::template from_counts<1000>();  // 250 ft, ALTHLD's
+  fixed::bind<P>(cell::IBKHE, stl) = limited(-fixed::bind<P>(cell::IG4EH, stl).read(), kErrorLimit);
+  const auto rate = (speed * slope) / 20626_c;
+  const auto reference = fixed::relabel<typename AltitudeRate::scale, typename AltitudeRate::unit>(rate);
+  fixed::bind<P>(cell::IBKHDE, stl) = fixed::bind<P>(cell::IHDTCM, stl) - reference;
+}
+
+// The backside's P on the 4D path: the share IKG4BH/1000 of the path term.
+template <fixed::policy P>
+stl::quantity_t<stl::ITHCOM>::with_policy<P> backside_term(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  return vertical::backside_term<P>(stl, (vertical::path_term<P>(stl) * fixed::bind<P>(stl::IKG4BH, stl)) / 1000_c);
+}
+
+}  // namespace fourd
+
 template <fixed::policy P>
 void ap4dvt(fixed::CellBlock stl) {
   using namespace fixed::literals;
@@ -192,18 +228,50 @@ void ap4dvt(fixed::CellBlock stl) {
   auto IG4GC = fixed::bind<P>(cell::IG4GC, stl);
   auto IG4THR = fixed::bind<P>(cell::IG4THR, stl);
   auto IG4INT = fixed::bind<P>(cell::IG4INT, stl);
+  auto IG4BKS = fixed::bind<P>(cell::IG4BKS, stl);
+  auto IG4BKI = fixed::bind<P>(cell::IG4BKI, stl);
   const auto gamma = vertical::flight_path_angle<P>(stl);
-  if (!vertical::engaged<P, fourd::kFullAuto>(stl)) {
-    // NOT ENGAGED: FPASEL'S SYNCHRONISATION
+  const auto resynchronise = [&] {
+    // FPASEL'S SYNCHRONISATION: THE COMMAND CONTINUES, FROM THE PRESENT FPA
     IG4GC = gamma;
     IG4THR = vertical::unprotected_command<P>(stl);
     IG4INT = 0_c;
+  };
+  if (!vertical::engaged<P, fourd::kFullAuto>(stl)) {
+    resynchronise();
+    IG4BKS = 0_c;
+    IG4BKI = 0_c;
     return;
   }
   using Speed = fixed::value_t<decltype(fixed::bind<P>(cell::IVGND, stl))>;
   constexpr Speed kLowest = Speed::template from_counts<4000>();  // 40 FT/S, THE FPA LAWS' V
   const auto IVGND = fixed::bind<P>(cell::IVGND, stl);
   const Speed speed = IVGND < kLowest ? kLowest : IVGND.read();
+  const int segment =
+      std::clamp(static_cast<int>(fixed::bind<P>(cell::IG4WP, stl).read().counts()), 1, fourd::kWaypoints);
+  const auto slope = fixed::bind_array<P>(cell::IWPGI, stl)(segment).read();
+  fourd::path_errors<P>(stl, speed, slope);
+  const bool back = fourd::backside<P>(stl);
+  if (back != (IG4BKS != 0_c)) {
+    // THE ARRANGEMENT CHANGES: THE NEW ONE CONTINUES THE PRESENT COMMAND
+    if (back)
+      IG4BKS = vertical::set<P>(IG4BKS);
+    else
+      IG4BKS = 0_c;
+    IG4BKI = 0_c;
+    resynchronise();
+    if (back) IG4THR = vertical::unprotected_command<P>(stl) - fourd::backside_term<P>(stl);
+  }
+  if (back) {
+    // THE BACKSIDE: THE ELEVATOR ON THE 4D SPEED, TASS'S THROTTLE ON THE PATH
+    fixed::bind<P>(cell::IBKSID, stl) = vertical::set<P>(IG4BKS);
+    IG4GC = gamma;
+    IG4BKI = vertical::backside_integral<P>(stl, IG4BKI.read());
+    const auto term = fourd::backside_term<P>(stl);
+    fixed::bind<P>(cell::ITHCOM, stl) =
+        limited((term + IG4THR) + fixed::shift_right<4>(IG4BKI), fixed::bind<P>(cell::ITHCML, stl).read());
+    return;
+  }
   using Height = fixed::value_t<decltype(fixed::bind<P>(cell::IG4EH, stl))>;
   constexpr Height kHeightLimit = Height::template from_counts<800>();  // 200 FT
   const auto ratio =
@@ -212,9 +280,7 @@ void ap4dvt(fixed::CellBlock stl) {
                 "K_h e_h / V_g is a ratio at 20626 per rad");
   const auto correction =
       limited(fixed::relabel<std::ratio<360>, fixed::unit::deg>(ratio), fixed::bind<P>(cell::IG4GLM, stl).read());
-  const int segment =
-      std::clamp(static_cast<int>(fixed::bind<P>(cell::IG4WP, stl).read().counts()), 1, fourd::kWaypoints);
-  const auto target = fixed::bind_array<P>(cell::IWPGI, stl)(segment) - correction;
+  const auto target = slope - correction;
   IG4GC = limited(target - IG4GC, per_frame(fixed::bind<P>(cell::IFPARL, stl))) + IG4GC;
   const auto law = vertical::fpa_law<P>(stl, IG4GC.read(), gamma, IG4THR.read(), IG4INT.read());
   fixed::bind<P>(cell::ITHCOM, stl) = law.command;

@@ -15,8 +15,8 @@
 //   switch  = |V'C| < IVCSW  .OR. IASDOT, VCERR non-zero of opposite signs   (Fig. 5.3)
 //   IATINT  = LIMIT(RND(VCERR x IKATI) + IATINT, IATIL)       only with the switch closed
 //   IATRC   = LIMIT((VCERR x IKATP)/4000 + IATINT/100 - (IASDOT x IKATD)/20984, IATRTL)
-//   or, on the backside (IBKSID set by ALTHLD: the elevator holds the speed), the throttle on the
-//   altitude: IATRC = LIMIT((LIMIT(IALTRF - IZCG, 250 ft) x IKBTH)/1000 - (IHDTCM x IKBTD)/1000, IATRTL)
+//   or, on the backside (IBKSID set by ALTHLD or AP4DVT: the elevator holds the speed), the throttle on
+//   the path: IATRC = LIMIT((IBKHE x IKBTH)/1000 - (IBKHDE x IKBTD)/1000, IATRTL), the law's errors
 // and otherwise (off) the filter follows ICAS and IATRC = 0. Off and in go-around the reference,
 // the setpoint and the integral synchronise to the present airspeed, so engaging is transient-free.
 //
@@ -104,23 +104,20 @@ bool integrator_switch(const Pending& pending, const Threshold& threshold, const
   return error < 0_c;
 }
 
-// The backside (ALTHLD's IBKSID: the elevator holds the speed): the throttle rate on the altitude,
-//   IATRC = LIMIT((LIMIT(IALTRF - IZCG, 250 FT) x IKBTH)/1000 - (IHDTCM x IKBTD)/1000, IATRTL),
+// The backside (IBKSID, set by ALTHLD or AP4DVT: the elevator holds the speed): the throttle rate on
+// the path errors that law wrote, IATRC = LIMIT((IBKHE x IKBTH)/1000 - (IBKHDE x IKBTD)/1000, IATRTL),
 // the speed integral held at 0 (the elevator's integral takes its place).
 template <fixed::policy P>
 void backside_throttle(fixed::CellBlock stl) {
   using namespace fixed::literals;
   namespace cell = sharp::stl;
   using Command = stl::quantity_t<cell::IATRC>::with_policy<P>;
-  using Altitude = stl::quantity_t<cell::IZCG>::with_policy<P>;
-  constexpr auto kErrorLimit = Altitude::template from_counts<1000>();  // 250 ft, ALTHLD's
   fixed::bind<P>(cell::IATSW, stl) = fixed::Constant<0>{};
   fixed::bind<P>(cell::IATINT, stl) = fixed::Constant<0>{};
-  const auto error = limited(fixed::bind<P>(cell::IALTRF, stl) - fixed::bind<P>(cell::IZCG, stl), kErrorLimit);
   const auto height = fixed::relabel<typename Command::scale, typename Command::unit>(
-      (error * fixed::bind<P>(cell::IKBTH, stl)) / 1000_c);
+      (fixed::bind<P>(cell::IBKHE, stl) * fixed::bind<P>(cell::IKBTH, stl)) / 1000_c);
   const auto rate = fixed::relabel<typename Command::scale, typename Command::unit>(
-      (fixed::bind<P>(cell::IHDTCM, stl) * fixed::bind<P>(cell::IKBTD, stl)) / 1000_c);
+      (fixed::bind<P>(cell::IBKHDE, stl) * fixed::bind<P>(cell::IKBTD, stl)) / 1000_c);
   fixed::bind<P>(cell::IATRC, stl) = limited(height - rate, fixed::bind<P>(cell::IATRTL, stl).read());
 }
 

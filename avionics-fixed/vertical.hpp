@@ -146,7 +146,19 @@ PitchCommand<P> fpa_law(fixed::CellBlock stl, const Angle::with_policy<P>& gamma
   return {limited(command, fixed::bind<P>(stl::ITHCML, stl).read()), increment};
 }
 
-// ALTHLD's P: IKALTO E/1000 - IKAH1 IHDTCM/1000, with its E.
+// The altitude laws' P: IKALTO IBKHE/1000 - IKAH1 IBKHDE/1000, on the path errors of the cells.
+template <fixed::policy P>
+Angle::with_policy<P> path_term(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  using fixed::unit::deg;
+  const auto height = regard_as<deg, fixed::unit::ft>((fixed::bind<P>(stl::IBKHE, stl) * fixed::bind<P>(stl::IKALTO, stl)) / 1000_c);
+  const auto rate = regard_as<deg, fixed::unit::ft_per_s>(
+      (fixed::bind<P>(stl::IBKHDE, stl) * fixed::bind<P>(stl::IKAH1, stl)) / 1000_c);
+  return height - rate;
+}
+
+// ALTHLD's P with its E: the path errors from its reference, IBKHE = LIMIT(IALTRF - IZCG, 250 ft) and
+// IBKHDE = IHDTCM, written where TASS's backside throttle reads them.
 template <fixed::policy P>
 struct AltitudeTerm {
   Altitude::with_policy<P> error;
@@ -155,14 +167,11 @@ struct AltitudeTerm {
 
 template <fixed::policy P>
 AltitudeTerm<P> altitude_term(fixed::CellBlock stl) {
-  using namespace fixed::literals;
-  using fixed::unit::deg;
   constexpr auto kErrorLimit = Altitude::with_policy<P>::template from_counts<1000>();  // 250 ft
-  const auto error = limited(fixed::bind<P>(stl::IALTRF, stl) - fixed::bind<P>(stl::IZCG, stl), kErrorLimit);
-  const auto height = regard_as<deg, fixed::unit::ft>((error * fixed::bind<P>(stl::IKALTO, stl)) / 1000_c);
-  const auto rate = regard_as<deg, fixed::unit::ft_per_s>(
-      (fixed::bind<P>(stl::IHDTCM, stl) * fixed::bind<P>(stl::IKAH1, stl)) / 1000_c);
-  return {error, height - rate};
+  auto IBKHE = fixed::bind<P>(stl::IBKHE, stl);
+  IBKHE = limited(fixed::bind<P>(stl::IALTRF, stl) - fixed::bind<P>(stl::IZCG, stl), kErrorLimit);
+  fixed::bind<P>(stl::IBKHDE, stl) = fixed::bind<P>(stl::IHDTCM, stl).read();
+  return {IBKHE.read(), path_term<P>(stl)};
 }
 
 // The backside (gnc-notes C9): from the flap threshold IBKFLP on, with the autothrottle in IAS hold
@@ -175,19 +184,38 @@ bool backside(fixed::CellBlock stl) {
   return holding && fixed::bind<P>(stl::IDLFLP, stl) >= fixed::bind<P>(stl::IBKFLP, stl).read();
 }
 
-// The backside's P: IKBVD IASDOT/10000 - IKBV IVCERR/1000 + IKBH ALTHLD's P/1000: less pitch for a
-// speed below the reference (IVCERR, TASS's of the last frame), more for a speed rising, and the share
-// IKBH of the altitude term, which acts on the gusts faster than the throttle.
+// The backside's P: IKBVD IASDOT/10000 - IKBV IVCERR/1000 + `share`: less pitch for a speed below the
+// reference (IVCERR, TASS's of the last frame), more for a speed rising, and the share of the path
+// term the law keeps on the elevator, which acts on the gusts faster than the throttle.
 template <fixed::policy P>
-Angle::with_policy<P> backside_term(fixed::CellBlock stl) {
+Angle::with_policy<P> backside_term(fixed::CellBlock stl, const Angle::with_policy<P>& share) {
   using namespace fixed::literals;
   using fixed::unit::deg;
   const auto error = regard_as<deg, fixed::unit::kt>(
       (fixed::bind<P>(stl::IVCERR, stl) * fixed::bind<P>(stl::IKBV, stl)) / 1000_c);
   const auto rate = regard_as<deg, fixed::unit::g>(
       (fixed::bind<P>(stl::IASDOT, stl) * fixed::bind<P>(stl::IKBVD, stl)) / 10000_c);
-  const auto altitude = (altitude_term<P>(stl).term * fixed::bind<P>(stl::IKBH, stl)) / 1000_c;
-  return (rate - error) + altitude;
+  return (rate - error) + share;
+}
+
+// ALTHLD's: the share IKBH/1000 of its altitude term.
+template <fixed::policy P>
+Angle::with_policy<P> backside_term(fixed::CellBlock stl) {
+  using namespace fixed::literals;
+  return backside_term<P>(stl, (altitude_term<P>(stl).term * fixed::bind<P>(stl::IKBH, stl)) / 1000_c);
+}
+
+// The backside's integral (at 16 times ITHCOM's resolution, 5760 per deg): the throttle's crossfeed
+// IKBX ITHRTE/1000 less RND(IKBVI IVCERR), limited to 10 deg. The throttle's rate at 288 per deg/s is
+// its motion over the frame (0.05 s) at 5760 per deg.
+template <fixed::policy P, class Integral>
+Integral backside_integral(fixed::CellBlock stl, const Integral& integral) {
+  constexpr auto kIntegralLimit = Integral::template from_counts<57600>();  // 10 deg
+  const auto crossfeed = fixed::relabel<typename Integral::scale, fixed::unit::deg>(
+      (fixed::bind<P>(stl::ITHRTE, stl) * fixed::bind<P>(stl::IKBX, stl)) / fixed::Constant<1000>{});
+  const auto increment = regard_as<fixed::unit::deg, fixed::unit::kt>(
+      fixed::round_upper(fixed::bind<P>(stl::IVCERR, stl) * fixed::bind<P>(stl::IKBVI, stl)));
+  return limited((crossfeed + integral) - increment, kIntegralLimit);
 }
 
 // ALTHLD's P in the arrangement `back`.
@@ -233,20 +261,15 @@ void althld(fixed::CellBlock stl) {
     IALTHR = vertical::unprotected_command<P>(stl) - vertical::althld_term<P>(stl, back);
     IALTIN = 0_c;
   }
-  using Integral = fixed::value_t<decltype(IALTIN)>;
-  constexpr auto kIntegralLimit = Integral::template from_counts<57600>();  // 10 deg
   if (back) {
     // THE BACKSIDE: THE ELEVATOR ON THE SPEED, ITS INTEGRAL AND THE THROTTLE'S CROSSFEED IN ALTIN
-    // The throttle's rate at 288 per deg/s is its motion over the frame (0.05 s) at ALTIN's 5760 per deg.
-    const auto crossfeed = fixed::relabel<typename Integral::scale, fixed::unit::deg>(
-        (fixed::bind<P>(cell::ITHRTE, stl) * fixed::bind<P>(cell::IKBX, stl)) / 1000_c);
-    const auto increment = vertical::regard_as<fixed::unit::deg, fixed::unit::kt>(
-        fixed::round_upper(fixed::bind<P>(cell::IVCERR, stl) * fixed::bind<P>(cell::IKBVI, stl)));
-    IALTIN = limited((crossfeed + IALTIN) - increment, kIntegralLimit);
+    IALTIN = vertical::backside_integral<P>(stl, IALTIN.read());
     ITHCOM = limited((vertical::backside_term<P>(stl) + IALTHR) + fixed::shift_right<4>(IALTIN),
                      fixed::bind<P>(cell::ITHCML, stl).read());
     return;
   }
+  using Integral = fixed::value_t<decltype(IALTIN)>;
+  constexpr auto kIntegralLimit = Integral::template from_counts<57600>();  // 10 deg
   const auto altitude = vertical::altitude_term<P>(stl);
   const auto increment = vertical::regard_as<fixed::unit::deg, fixed::unit::ft>(
       fixed::round_upper(altitude.error * fixed::bind<P>(cell::IKGALT, stl)));
