@@ -186,15 +186,6 @@ void ap4dlt(fixed::CellBlock stl) {
 
 namespace fourd {
 
-// The backside arrangement of the 4D vertical mode (gnc-notes C9), as ALTHLD's: from the flap
-// threshold IBKFLP on, with the 4D speed engaged (IATENG 4, set by APEXEC in full auto).
-template <fixed::policy P>
-bool backside(fixed::CellBlock stl) {
-  using SpeedMode = stl::quantity_t<stl::IATENG>::with_policy<P>;
-  const bool speed = fixed::bind<P>(stl::IATENG, stl) == SpeedMode::template from_counts<kIasSelect>();
-  return speed && fixed::bind<P>(stl::IDLFLP, stl) >= fixed::bind<P>(stl::IBKFLP, stl).read();
-}
-
 // G4DBEG's path errors where the altitude laws' P and TASS's backside throttle read them:
 // IBKHE = LIMIT(-IG4EH, 250 ft), IBKHDE = IHDTCM - V_g IWPGI (the reference's rate, V_g tan gamma_ref
 // to the small angle; IWPGI at 360 per deg is rad at 20626).
@@ -209,13 +200,6 @@ void path_errors(fixed::CellBlock stl, const Speed& speed, const stl::quantity_t
   const auto rate = (speed * slope) / 20626_c;
   const auto reference = fixed::relabel<typename AltitudeRate::scale, typename AltitudeRate::unit>(rate);
   fixed::bind<P>(cell::IBKHDE, stl) = fixed::bind<P>(cell::IHDTCM, stl) - reference;
-}
-
-// The backside's P on the 4D path: the share IKG4BH/1000 of the path term.
-template <fixed::policy P>
-stl::quantity_t<stl::ITHCOM>::with_policy<P> backside_term(fixed::CellBlock stl) {
-  using namespace fixed::literals;
-  return vertical::backside_term<P>(stl, (vertical::path_term<P>(stl) * fixed::bind<P>(stl::IKG4BH, stl)) / 1000_c);
 }
 
 }  // namespace fourd
@@ -251,7 +235,7 @@ void ap4dvt(fixed::CellBlock stl) {
       std::clamp(static_cast<int>(fixed::bind<P>(cell::IG4WP, stl).read().counts()), 1, fourd::kWaypoints);
   const auto slope = fixed::bind_array<P>(cell::IWPGI, stl)(segment).read();
   fourd::path_errors<P>(stl, speed, slope);
-  const bool back = fourd::backside<P>(stl);
+  const bool back = vertical::path_backside<P>(stl);
   if (back != (IG4BKS != 0_c)) {
     // THE ARRANGEMENT CHANGES: THE NEW ONE CONTINUES THE PRESENT COMMAND
     if (back)
@@ -260,14 +244,14 @@ void ap4dvt(fixed::CellBlock stl) {
       IG4BKS = 0_c;
     IG4BKI = 0_c;
     resynchronise();
-    if (back) IG4THR = vertical::unprotected_command<P>(stl) - fourd::backside_term<P>(stl);
+    if (back) IG4THR = vertical::unprotected_command<P>(stl) - vertical::path_backside_term<P>(stl, vertical::path_term<P>(stl));
   }
   if (back) {
     // THE BACKSIDE: THE ELEVATOR ON THE 4D SPEED, TASS'S THROTTLE ON THE PATH
     fixed::bind<P>(cell::IBKSID, stl) = vertical::set<P>(IG4BKS);
     IG4GC = gamma;
     IG4BKI = vertical::backside_integral<P>(stl, IG4BKI.read());
-    const auto term = fourd::backside_term<P>(stl);
+    const auto term = vertical::path_backside_term<P>(stl, vertical::path_term<P>(stl));
     fixed::bind<P>(cell::ITHCOM, stl) =
         limited((term + IG4THR) + fixed::shift_right<4>(IG4BKI), fixed::bind<P>(cell::ITHCML, stl).read());
     return;

@@ -91,7 +91,7 @@ std::vector<std::pair<int, double>> ap4d_block_data() {
       {cell::IKG4YD.number, 2 * kZeta * kOmega / kGravity * kDegPerRad},  // 0.285 deg/(ft/s)
       {cell::IKG4H.number, 0.2},                                          // 1/s
       {cell::IG4GLM.number, 3.0},                                         // deg
-      {cell::IKG4BH.number, 0.5},                                         // of the path term: docs/ap4d.md
+      {cell::IKBPH.number, 0.2},                                          // of the law's P: docs/ap4d.md
   };
 }
 

@@ -205,6 +205,23 @@ Angle::with_policy<P> backside_term(fixed::CellBlock stl) {
   return backside_term<P>(stl, (altitude_term<P>(stl).term * fixed::bind<P>(stl::IKBH, stl)) / 1000_c);
 }
 
+// The backside of the path laws (AP4DVT, PAMLS; gnc-notes C9): from the flap threshold IBKFLP on, with
+// the autothrottle holding a speed (IAS hold 3, or IAS select 4: the 4D speed in full auto).
+template <fixed::policy P>
+bool path_backside(fixed::CellBlock stl) {
+  using SpeedMode = stl::quantity_t<stl::IATENG>::with_policy<P>;
+  const auto IATENG = fixed::bind<P>(stl::IATENG, stl);
+  const bool speed = IATENG == SpeedMode::template from_counts<3>() || IATENG == SpeedMode::template from_counts<4>();
+  return speed && fixed::bind<P>(stl::IDLFLP, stl) >= fixed::bind<P>(stl::IBKFLP, stl).read();
+}
+
+// A path law's backside P: the share IKBPH/1000 of its own P `term` on the elevator.
+template <fixed::policy P>
+Angle::with_policy<P> path_backside_term(fixed::CellBlock stl, const Angle::with_policy<P>& term) {
+  using namespace fixed::literals;
+  return backside_term<P>(stl, (term * fixed::bind<P>(stl::IKBPH, stl)) / 1000_c);
+}
+
 // The backside's integral (at 16 times ITHCOM's resolution, 5760 per deg): the throttle's crossfeed
 // IKBX ITHRTE/1000 less RND(IKBVI IVCERR), limited to 10 deg. The throttle's rate at 288 per deg/s is
 // its motion over the frame (0.05 s) at 5760 per deg.
