@@ -13,6 +13,10 @@
 //           (vertical::fpa_law) on IG4GC about IG4THR + IG4INT commands ITHCOM and
 //           IG4INT = LIMIT(IG4INT + its increment, ITHCML). Not engaged: IG4GC = GAMMA,
 //           IG4THR = IVPCMD, IG4INT = 0 (FPASEL's synchronisation: engaging does not jump).
+//           Engaged it writes the path errors IBKHE = LIMIT(-IG4EH, 250 ft), IBKHDE = IHDTCM - V IWPGI;
+//           ON THE BACKSIDE (vertical::path_backside, IG4BKS) it flies ALTHLD's backside arrangement
+//           on them: ITHCOM = LIMIT(the speed term + IKBPH x the path term/1000 + IG4THR + IG4BKI/16),
+//           IG4BKI the backside integral, IBKSID set for TASS's throttle on the path errors.
 //   AP4DSP  (IATENG 4 with IPMODE or IRMODE 1: the 4D speed) IASDSP = IG4VC: TASS's IAS select flies
 //           it at IASRTL (1 kt/s, gnc-notes C10's rate limit of V_c). Otherwise it writes nothing.
 // The error limits keep each product's quotient in the word.

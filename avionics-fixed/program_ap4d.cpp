@@ -34,12 +34,13 @@ constexpr std::string_view kDrift =
     "rounded increments drifts as a random walk, 3 sqrt(N/12) counts after N frames (40 for two minutes), and "
     "the command and the references synchronised to it carry it (program_vertical.cpp's FPA laws)";
 constexpr double kDriftLsb = 40;
+constexpr std::string_view kReferenceRate = "the reference's rate V_g IWPGI / 20626 truncated: a count";
 
 harness::RoutineSpec ap4dvt() {
   harness::RoutineSpec r =
       spec("AP4DVT",
            "4D vertical (IPMODE 1): the FPA law on the segment's flight-path angle IWPGI(IG4WP) less K_h IG4EH / V_g, "
-           "stepping at IFPARL",
+           "stepping at IFPARL; on the backside the elevator on the 4D speed, TASS's throttle on the path",
            &fl::ap4dvt, SHARP_FIXED_FORM(fx::ap4dvt), kAp4d);
   r.inputs = {cells(cell::IAPEN, kDiscrete, 0), cells(cell::IPMODE, 0, kNearFullAuto),
               cells(cell::IHDTCM, -30, 30),     cells(cell::IVGND, 0, 250),
@@ -47,11 +48,22 @@ harness::RoutineSpec ap4dvt() {
               cells(cell::IG4GLM, 0, 5),        cells(cell::IG4WP, 1, 30),
               cells(cell::IWPGI, -8, 8),        cells(cell::IFPARL, 0, 2),
               cells(cell::IKGAMA, 0, 2),        cells(cell::IGAMAI, 0, 0.02),
-              cells(cell::ITHCML, 5, 20),       cells(cell::IVPCMD, -20, 20)};
-  r.state = {cells(cell::ITHCOM, -20, 20), cells(cell::IG4GC, -10, 10), cells(cell::IG4THR, -20, 20),
-             cells(cell::IG4INT, -10, 10)};
-  for (std::string_view c : {"ITHCOM", "IG4GC", "IG4THR", "IG4INT"})
+              cells(cell::ITHCML, 5, 20),       cells(cell::IVPCMD, -20, 20),
+              // The backside: flaps on both sides of the threshold, the speed modes and others, the speed
+              // error and rate TASS left, the gains up to twice the BLOCK DATA's.
+              cells(cell::IDLFLP, 0, 40),       cells(cell::IBKFLP, 20, 45),
+              cells(cell::IATENG, 2, 5),        cells(cell::IVCERR, -20, 20),
+              cells(cell::IASDOT, -0.2, 0.2),   cells(cell::IKBV, 0, 1),
+              cells(cell::IKBVD, 0, 60),        cells(cell::IKBVI, 0, 0.005),
+              cells(cell::ITHRTE, -15, 15),     cells(cell::IKBX, 0, 0.3),
+              cells(cell::IKBPH, 0, 1),         cells(cell::IKALTO, 0, 0.2),
+              cells(cell::IKAH1, 0, 1)};
+  r.state = {cells(cell::ITHCOM, -20, 20),  cells(cell::IG4GC, -10, 10),   cells(cell::IG4THR, -20, 20),
+             cells(cell::IG4INT, -10, 10),  cells(cell::IG4BKS, kDiscrete, 0), cells(cell::IG4BKI, -10, 10),
+             cells(cell::IBKSID, kDiscrete, 0), cells(cell::IBKHE, -250, 250), cells(cell::IBKHDE, -40, 40)};
+  for (std::string_view c : {"ITHCOM", "IG4GC", "IG4THR", "IG4INT", "IG4BKI"})
     r.tolerances.push_back({c, kDriftLsb, kDrift, 0, {}, kOpenInLockstep});
+  r.tolerances.push_back({"IBKHDE", 1, kReferenceRate});
   return r;
 }
 

@@ -55,9 +55,9 @@ harness::RoutineSpec tass() {
               cells(cell::IKATP, 0, 2),       cells(cell::IKATD, 0, 5),      cells(cell::IKATI, 0, 0.2),
               cells(cell::IATIL, 0, 10),      cells(cell::IATRTL, 0, 20),    cells(cell::IATGAR, 0, 30),
               cells(cell::IASRTL, 0, 0.1),    cells(cell::IVCSW, 0, 10),
-              // The backside (ALTHLD's IBKSID): the throttle on the altitude.
-              cells(cell::IBKSID, kDiscrete, 0), cells(cell::IALTRF, 0, 5000), cells(cell::IZCG, 0, 5000),
-              cells(cell::IHDTCM, -30, 30),      cells(cell::IKBTH, 0, 2),     cells(cell::IKBTD, 0, 5)};
+              // The backside (IBKSID, ALTHLD's or AP4DVT's): the throttle on the path errors that law wrote.
+              cells(cell::IBKSID, kDiscrete, 0), cells(cell::IBKHE, -250, 250), cells(cell::IBKHDE, -40, 40),
+              cells(cell::IKBTH, 0, 2),          cells(cell::IKBTD, 0, 5)};
   r.outputs = {cells(cell::IASDOT), element("IDZC(18)", cell::IDZC, 18), cells(cell::IVCERR),
                cells(cell::IATSW), cells(cell::IATRC)};
   // IASREF = IZC(18) holds the reference's counts at 100 per kt.
@@ -107,7 +107,7 @@ std::vector<std::pair<int, double>> speed_block_data() {
       {cell::IATGAR.number, 20.0},           // deg/s
       {cell::IASRTL.number, 0.05},           // kt a frame: 1 kt/s
       {cell::IVCSW.number, 8.1 / 1.68781},   // 8.1 ft/s in kt
-      // THE BACKSIDE (ALTHLD'S IBKSID): THE THROTTLE RATE ON THE ALTITUDE
+      // THE BACKSIDE (IBKSID, ALTHLD'S OR AP4DVT'S): THE THROTTLE RATE ON THE PATH
       {cell::IKBTH.number, 0.3},  // (deg/s)/ft
       {cell::IKBTD.number, 1.0},  // (deg/s)/(ft/s)
       // FLAPS

@@ -69,6 +69,8 @@ harness::RoutineSpec althld() {
               cells(cell::IKBX, 0, 0.3),        cells(cell::IKBH, 0, 3)};
   r.state = {kCommand, cells(cell::IALTRF, 0, 5000), cells(cell::IALTHR, -20, 20), cells(cell::IALTIN, -10, 10),
              cells(cell::IBKSID, kDiscrete, 0)};
+  // Its path errors, where TASS's backside throttle reads them.
+  r.outputs = {cells(cell::IBKHE), cells(cell::IBKHDE)};
   r.tolerances = drifting({"IALTHR", "IALTIN"});
   return r;
 }

@@ -14,11 +14,11 @@ namespace sharp::stoland {
 // -6 deg path is at 1637 ft: 15576 ft of path from the glide-path intercept point times tan 6 deg).
 std::vector<harness::Waypoint> stored_trajectory() {
   //       x_ft     y_ft     h_ft  radius  kt  vmin vmax
-  return {{-13970, -22600, 2100, 0, 72, 60, 80},     // 1: Example 4's start
-          {-15134, -9606, 2150, 1500, 72, 60, 80},   // 2: 1500 ft ahead of Example 5's start (no turn)
-          {-15580, -4626, 1873, 1500, 72, 60, 80},   // 3: on the descent (no turn)
-          {-15994, 0, 1637, 1500, 70, 60, 80},       // 4: the base meets the centreline; left onto final
-          {-23, 0, 0, 0, 65, 60, 80}};               // 5: the glide-path intercept point
+  return {{-13970, -22600, 2100, 0, 72, 70, 80},     // 1: Example 4's start
+          {-15134, -9606, 2150, 1500, 72, 70, 80},   // 2: 1500 ft ahead of Example 5's start (no turn)
+          {-15580, -4626, 1873, 1500, 72, 70, 80},   // 3: on the descent (no turn)
+          {-15994, 0, 1637, 1500, 72, 70, 80},       // 4: the base meets the centreline; left onto final
+          {-23, 0, 0, 0, 72, 70, 80}};               // 5: the glide-path intercept point
 }
 
 }  // namespace sharp::stoland

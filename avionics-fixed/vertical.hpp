@@ -14,8 +14,9 @@
 //           THE BACKSIDE (IBKSID set while IDLFLP >= IBKFLP and IATENG is 3, IAS hold): the elevator
 //           on the speed, P = IKBVD IASDOT/10000 - IKBV IVCERR/1000 + IKBH (the P above)/1000,
 //           I += IKBX ITHRTE/1000 - RND(IKBVI IVCERR) (the throttle's crossfeed, the speed integral);
-//           TASS's throttle holds IALTRF. On a change of arrangement THETA_REF = ITHCOM - the new P
-//           and I = 0, so the command continues.
+//           TASS's throttle holds the path errors IBKHE = E, IBKHDE = IHDTCM that the altitude term
+//           writes. On a change of arrangement THETA_REF = ITHCOM - the new P and I = 0, so the command
+//           continues.
 //   ALTSEL  D = LIMIT(IALTSA - IZCG, 1000 ft),  the h-dot command IHHCMD steps by at most IHDSTP a
 //           frame toward LIMIT(IKCAP D, IVSLIM): the climb or descent at a limited vertical speed,
 //           then the asymptotic capture D/K_cap; IALFLG is latched when |D| <= K_cap |IHDTCM| and

@@ -51,21 +51,53 @@ void ap4dlt(FloatBlock c) {
   at(c, cell::IPHCOM) = limited(bank, at(c, cell::IPHHDL));
 }
 
+// FPASEL's synchronisation: the command continues, from the present FPA.
+void resynchronise(FloatBlock c, double gamma) {
+  at(c, cell::IG4GC) = gamma;
+  at(c, cell::IG4THR) = at(c, cell::IVPCMD);
+  at(c, cell::IG4INT) = 0;
+}
+
+// G4DBEG's path errors where the altitude laws' P and TASS's backside throttle read them: the height
+// error and the altitude rate against the segment's V_g tan gamma_ref (the small angle).
+void path_errors(FloatBlock c, double speed, double slope_deg) {
+  at(c, cell::IBKHE) = limited(-at(c, cell::IG4EH), 250.0);
+  at(c, cell::IBKHDE) = at(c, cell::IHDTCM) - speed * slope_deg / kDegPerRad;
+}
+
 void ap4dvt(FloatBlock c) {
   const double gamma = vertical::flight_path_angle(c);
   if (!autopilot(c) || at(c, cell::IPMODE) != kFullAuto) {
-    at(c, cell::IG4GC) = gamma;
-    at(c, cell::IG4THR) = at(c, cell::IVPCMD);
-    at(c, cell::IG4INT) = 0;
+    resynchronise(c, gamma);
+    at(c, cell::IG4BKS) = 0;
+    at(c, cell::IG4BKI) = 0;
     return;
   }
   const double speed = std::max(at(c, cell::IVGND), vertical::kLowestSpeed);
+  const int segment = std::clamp(static_cast<int>(at(c, cell::IG4WP)), 1, kWaypoints);
+  const double slope = element(c, cell::IWPGI, segment);
+  path_errors(c, speed, slope);
+  const bool back = vertical::path_backside(c);
+  if (back != (at(c, cell::IG4BKS) != 0)) {
+    // THE ARRANGEMENT CHANGES: THE NEW ONE CONTINUES THE PRESENT COMMAND
+    at(c, cell::IG4BKS) = back ? kSet : 0;
+    at(c, cell::IG4BKI) = 0;
+    resynchronise(c, gamma);
+    if (back) at(c, cell::IG4THR) = at(c, cell::IVPCMD) - vertical::path_backside_term(c, vertical::path_term(c));
+  }
+  if (back) {
+    // THE BACKSIDE: THE ELEVATOR ON THE 4D SPEED, TASS'S THROTTLE ON THE PATH
+    at(c, cell::IBKSID) = kSet;
+    at(c, cell::IG4GC) = gamma;
+    at(c, cell::IG4BKI) = limited(at(c, cell::IG4BKI) + vertical::backside_increment(c), vertical::kAltitudeIntegralLimit);
+    const double term = vertical::path_backside_term(c, vertical::path_term(c));
+    at(c, cell::ITHCOM) = limited(term + at(c, cell::IG4THR) + at(c, cell::IG4BKI), at(c, cell::ITHCML));
+    return;
+  }
   const double correction =
       limited(at(c, cell::IKG4H) * limited(at(c, cell::IG4EH), kHeightLimit) / speed * kDegPerRad, at(c, cell::IG4GLM));
-  const int segment = std::clamp(static_cast<int>(at(c, cell::IG4WP)), 1, kWaypoints);
-  const double target = element(c, cell::IWPGI, segment) - correction;
   double& command = at(c, cell::IG4GC);
-  command = vertical::toward(command, target, at(c, cell::IFPARL) * kFrameSeconds);
+  command = vertical::toward(command, slope - correction, at(c, cell::IFPARL) * kFrameSeconds);
   // FPASEL's law, its integral summed here (the INTEG routines do not carry IG4INT).
   const vertical::PitchCommand law = vertical::fpa_law(c, command, gamma, at(c, cell::IG4THR), at(c, cell::IG4INT));
   at(c, cell::ITHCOM) = law.command;

@@ -41,13 +41,12 @@ bool integrator_switch(double pending, double threshold, double rate, double err
   return (rate < 0 && error > 0) || (rate > 0 && error < 0);
 }
 
-// The backside (ALTHLD's IBKSID): the elevator holds the speed, the throttle rate the altitude, its
-// error limited to 250 ft as ALTHLD's; the speed integral is not needed.
+// The backside (IBKSID, set by ALTHLD or AP4DVT): the elevator holds the speed, the throttle rate the
+// path errors that law wrote (IBKHE, IBKHDE); the speed integral is not needed.
 void backside_throttle(FloatBlock c) {
   at(c, cell::IATSW) = 0;
   at(c, cell::IATINT) = 0;
-  const double error = limited(at(c, cell::IALTRF) - at(c, cell::IZCG), 250.0);
-  const double command = error * at(c, cell::IKBTH) - at(c, cell::IHDTCM) * at(c, cell::IKBTD);
+  const double command = at(c, cell::IBKHE) * at(c, cell::IKBTH) - at(c, cell::IBKHDE) * at(c, cell::IKBTD);
   at(c, cell::IATRC) = limited(command, at(c, cell::IATRTL));
 }
 

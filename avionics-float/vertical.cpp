@@ -21,6 +21,25 @@ PitchCommand fpa_law(FloatBlock c, double gamma_command, double gamma, double re
 
 double toward(double command, double target, double step) { return command + limited(target - command, step); }
 
+double path_term(FloatBlock c) {
+  return at(c, stl::IBKHE) * at(c, stl::IKALTO) - at(c, stl::IBKHDE) * at(c, stl::IKAH1);
+}
+
+double backside_term(FloatBlock c, double share) {
+  return at(c, stl::IASDOT) * at(c, stl::IKBVD) - at(c, stl::IVCERR) * at(c, stl::IKBV) + share;
+}
+
+double backside_increment(FloatBlock c) {
+  return at(c, stl::ITHRTE) * kFrameSeconds * at(c, stl::IKBX) - at(c, stl::IVCERR) * at(c, stl::IKBVI);
+}
+
+bool path_backside(FloatBlock c) {
+  const double speed = at(c, stl::IATENG);
+  return (speed == 3 || speed == 4) && at(c, stl::IBKFLP) <= at(c, stl::IDLFLP);
+}
+
+double path_backside_term(FloatBlock c, double term) { return backside_term(c, term * at(c, stl::IKBPH)); }
+
 }  // namespace vertical
 
 namespace {
@@ -37,9 +56,11 @@ struct AltitudeTerm {
   double error, term;
 };
 
+// ALTHLD's P and E: the path errors from its reference, where TASS's backside throttle reads them.
 AltitudeTerm altitude_term(FloatBlock c) {
-  const double error = limited(at(c, cell::IALTRF) - at(c, cell::IZCG), 250.0);
-  return {error, error * at(c, cell::IKALTO) - at(c, cell::IHDTCM) * at(c, cell::IKAH1)};
+  at(c, cell::IBKHE) = limited(at(c, cell::IALTRF) - at(c, cell::IZCG), 250.0);
+  at(c, cell::IBKHDE) = at(c, cell::IHDTCM);
+  return {at(c, cell::IBKHE), vertical::path_term(c)};
 }
 
 // The command before the speed protection took IVPRTH from it, the last frame's (the laws synchronise to it).
@@ -56,10 +77,7 @@ bool backside(FloatBlock c) { return at(c, cell::IBKFLP) <= at(c, cell::IDLFLP) 
 
 // The backside's P: less pitch for a speed below the reference, more for a speed rising, and the share
 // IKBH of the altitude term.
-double backside_term(FloatBlock c) {
-  return at(c, cell::IASDOT) * at(c, cell::IKBVD) - at(c, cell::IVCERR) * at(c, cell::IKBV) +
-         altitude_term(c).term * at(c, cell::IKBH);
-}
+double backside_term(FloatBlock c) { return vertical::backside_term(c, altitude_term(c).term * at(c, cell::IKBH)); }
 
 double althld_term(FloatBlock c, bool back) { return back ? backside_term(c) : altitude_term(c).term; }
 
@@ -81,10 +99,8 @@ void althld(FloatBlock c) {
     at(c, cell::IALTIN) = 0;
   }
   const AltitudeTerm altitude = altitude_term(c);
-  const double increment = back ? at(c, cell::ITHRTE) * kFrameSeconds * at(c, cell::IKBX) -
-                                      at(c, cell::IVCERR) * at(c, cell::IKBVI)
-                                : altitude.error * at(c, cell::IKGALT);
-  at(c, cell::IALTIN) = limited(increment + at(c, cell::IALTIN), 10.0);
+  const double increment = back ? vertical::backside_increment(c) : altitude.error * at(c, cell::IKGALT);
+  at(c, cell::IALTIN) = limited(increment + at(c, cell::IALTIN), vertical::kAltitudeIntegralLimit);
   at(c, cell::ITHCOM) =
       limited(althld_term(c, back) + at(c, cell::IALTHR) + at(c, cell::IALTIN), at(c, cell::ITHCML));
 }

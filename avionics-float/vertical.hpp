@@ -22,6 +22,17 @@ PitchCommand fpa_law(harness::FloatBlock c, double gamma_command, double gamma, 
 // A command stepping toward its target by at most `step`.
 double toward(double command, double target, double step);
 
+// The backside (gnc-notes C9, docs/autopilot-vertical.md): the altitude laws' P on the path errors
+// IBKHE, IBKHDE of the cells; the elevator's P on the speed with a share of a law's P; the increment of
+// its integral this frame (the throttle's crossfeed less the speed error's); the path laws' arrangement
+// (a speed mode held from IBKFLP on) and their share IKBPH.
+inline constexpr double kAltitudeIntegralLimit = 10;  // deg: ALTHLD's integral limit, the backside integrals' too
+double path_term(harness::FloatBlock c);
+double backside_term(harness::FloatBlock c, double share);
+double backside_increment(harness::FloatBlock c);
+bool path_backside(harness::FloatBlock c);
+double path_backside_term(harness::FloatBlock c, double term);
+
 }  // namespace vertical
 
 void althld(harness::FloatBlock c);

@@ -189,6 +189,56 @@ TEST_CASE("AP4DVT: above the path descends, by K_h e_h / V_g, limited, at IFPARL
   CHECK(at(b, cell::IG4INT) < 0);  // flying level against -5 deg: the integral pitches down
 }
 
+// The backside (docs/ap4d.md, "The backside"): at flaps 40 with the 4D speed engaged the elevator holds
+// the speed and TASS's throttle flies G4DBEG's path errors, which AP4DVT writes.
+TEST_CASE("AP4DVT backside: the elevator on the 4D speed, the path errors for the throttle; switches continue ITHCOM",
+          "[ap4d]") {
+  Emulated emulated;
+  Block b = with_gains();
+  set(b, cell::IAPEN.number, kSet);
+  set(b, cell::IPMODE.number, 1);
+  set(b, cell::IATENG.number, 4);  // the 4D speed (IAS select)
+  set(b, cell::IDLFLP.number, 40);
+  set(b, cell::IVGND.number, 120);
+  set(b, cell::IHDTCM.number, -8);
+  set(b, cell::IVPCMD.number, 2);  // the command of the frame before
+  set(b, cell::IG4WP.number, 3);
+  set(b, cell::IWPGI.first() + 2, -4);  // IWPGI(3): the segment's -4 deg
+  set(b, cell::IG4EH.number, 20);       // 20 ft above the path
+  run(emulated, "AP4DVT", b);
+  CHECK(at(b, cell::IG4BKS) == kSet);
+  CHECK(at(b, cell::IBKSID) == kSet);  // for TASS
+  CHECK(at(b, cell::IBKHE) == -20);    // the path 20 ft below: less power
+  // The altitude rate against the segment's: -8 - 120 tan(-4 deg) to the small angle, 0.38 ft/s.
+  CHECK(at(b, cell::IBKHDE) == Approx(-8 + 120 * 4 / kDegPerRad).margin(0.02));
+  CHECK(at(b, cell::ITHCOM) == Approx(2).margin(2.0 / 360));  // no jump at the switch
+  // Slow (the reference 4 kt above the speed): less pitch, by IKBV, and the integral pitches down.
+  set(b, cell::IVCERR.number, 4);
+  run(emulated, "AP4DVT", b);
+  const double slow = at(b, cell::ITHCOM);
+  CHECK(slow == Approx(2 - 4 * at(b, cell::IKBV)).margin(0.05));
+  for (int i = 0; i < 100; ++i) run(emulated, "AP4DVT", b);
+  CHECK(at(b, cell::IG4BKI) < 0);
+  CHECK(at(b, cell::ITHCOM) < slow);
+  // Below the flap threshold: the frontside's FPA law, from the present command and FPA.
+  const double before = at(b, cell::ITHCOM);
+  set(b, cell::IVPCMD.number, before);
+  set(b, cell::IDLFLP.number, 15);
+  run(emulated, "AP4DVT", b);
+  CHECK(at(b, cell::IG4BKS) == 0);
+  CHECK(at(b, cell::IG4BKI) == 0);
+  CHECK(at(b, cell::IG4THR) == Approx(before).margin(1.0 / 360));
+  CHECK(at(b, cell::IG4GC) == Approx(-8 / 120.0 * kDegPerRad).margin(0.05 + at(b, cell::IFPARL) * 0.05));
+  // Not engaged: nothing of the backside is left.
+  set(b, cell::IDLFLP.number, 40);
+  run(emulated, "AP4DVT", b);
+  CHECK(at(b, cell::IG4BKS) == kSet);
+  set(b, cell::IPMODE.number, 14);
+  run(emulated, "AP4DVT", b);
+  CHECK(at(b, cell::IG4BKS) == 0);
+  CHECK(at(b, cell::IG4BKI) == 0);
+}
+
 TEST_CASE("AP4DSP: the 4D speed sets IAS select's knob to IG4VC; otherwise the knob is the pilot's", "[ap4d]") {
   Emulated emulated;
   Block b = with_gains();

@@ -148,26 +148,25 @@ TEST_CASE("TASS IAS select: the reference goes to IASDSP; IAS hold then holds th
   CHECK(physical(b, kReference) == Approx(75 * kKt).margin(6));
 }
 
-TEST_CASE("TASS backside (IBKSID): the throttle rate holds the altitude, the speed integral held at 0") {
+TEST_CASE("TASS backside (IBKSID): the throttle rate on the law's path errors, the speed integral held at 0") {
   Emulated emulated;
   Block in = cruise(72, 3);
   set(in, cell::IBKSID.number, kSet);
-  set(in, cell::IALTRF.number, 2160);
-  set(in, cell::IZCG.number, 2150);  // 10 ft low: 0.3 (deg/s)/ft x 10 ft = 3 deg/s
-  set(in, cell::IHDTCM.number, 0);
+  set(in, cell::IBKHE.number, 10);  // 10 ft low (ALTHLD's IALTRF - IZCG, or AP4DVT's -IG4EH): 0.3 (deg/s)/ft x 10 ft
+  set(in, cell::IBKHDE.number, 0);
   set(in, cell::IATINT.number, 1.0);
-  set(in, cell::ICAS.number, 70);    // 2 kt slow: the elevator's job, not the throttle's
+  set(in, cell::ICAS.number, 70);  // 2 kt slow: the elevator's job, not the throttle's
   Block b = speed_frame(emulated, in);
   CHECK(physical(b, cell::IATRC.number) == Approx(3.0).margin(0.05));
   CHECK(physical(b, cell::IATINT.number) == 0);
   CHECK(physical(b, cell::IATSW.number) == 0);
-  CHECK(physical(b, cell::IVCERR.number) == Approx(2.0));  // for ALTHLD's speed term
-  // Climbing at 2 ft/s at the reference: 1 (deg/s)/(ft/s) less; far off, limited to 10 deg/s.
-  set(b, cell::IZCG.number, 2160);
-  set(b, cell::IHDTCM.number, 2.0);
+  CHECK(physical(b, cell::IVCERR.number) == Approx(2.0));  // for the elevator's speed term
+  // Climbing 2 ft/s faster than the reference's rate: 1 (deg/s)/(ft/s) less; far off, limited to 10 deg/s.
+  set(b, cell::IBKHE.number, 0);
+  set(b, cell::IBKHDE.number, 2.0);
   b = speed_frame(emulated, b);
   CHECK(physical(b, cell::IATRC.number) == Approx(-2.0).margin(0.05));
-  set(b, cell::IZCG.number, 2500);
+  set(b, cell::IBKHE.number, -250);
   b = speed_frame(emulated, b);
   CHECK(physical(b, cell::IATRC.number) == -10.0);
 }

@@ -255,6 +255,9 @@ TEST_CASE("ALTHLD backside: the flap threshold and IAS hold select it; switching
   b = frame(emulated, "ALTHLD", b);
   CHECK(physical(b, cell::IBKSID.number) == kSet);
   CHECK(physical(b, cell::ITHCOM.number) == Approx(-4.94).margin(2.0 / 360));  // no jump at the switch
+  // The path errors TASS's throttle flies: the reference 10 ft above, the altitude rate.
+  CHECK(physical(b, cell::IBKHE.number) == 10);
+  CHECK(physical(b, cell::IBKHDE.number) == physical(b, cell::IHDTCM.number));
   // Now the speed error acts: slower, less pitch; the integral follows it down.
   set(b, cell::IVCERR.number, 4.0);
   b = frame(emulated, "ALTHLD", b);
