@@ -1,8 +1,9 @@
-// Issue 8's full-automatic flight (docs/ap4d.md, "The full-auto flight"): examples/guidance/
-// full-auto-tacan.toml, from the report's Example 4 state in the TACAN region, FULL AUTO pressed in
-// the thirtieth cycle after the MLS button in the tenth, to touchdown in all three forms: the 4D modes engage on every axis, the guidance follows the
-// trajectory, the glide slope and the lateral MLS mode take over on the final, the flare lands in the
-// zone below 5 ft/s, and the fixed form and the listing fly to the bit.
+// Issue 8's full-automatic flights (docs/ap4d.md, "The full-auto flight"): examples/guidance/
+// full-auto-tacan.toml from the report's Example 4 state in the TACAN region and full-auto-mls.toml
+// from its Example 5 state in the MLS region, FULL AUTO pressed in the thirtieth cycle after the MLS
+// button in the tenth, to touchdown in all three forms: the 4D modes engage on every axis and fly
+// without a stall, the guidance follows the trajectory, the glide slope and the lateral MLS mode take
+// over on the final, the flare lands below 5 ft/s, and the fixed form and the listing fly to the bit.
 #include <algorithm>
 #include <cmath>
 #include <limits>
