@@ -174,24 +174,28 @@ void Aircraft::loop2(const ControlCommands& commands, const AirMotion& air) {
                            [&](const StateVector& x) { return model_.evaluate(x, held_, air_).derivative; });
   state_.time_s += kLoop2Seconds;
   if (!state_.body.x.allFinite()) throw Error("aircraft: the state became non-finite");
-  if (!state_.touchdown.occurred) {
-    const GearLoads g = gear_loads(model_.data().gear, state_.body.x, AircraftModel::body_to_runway(state_.body.x),
-                                   held_.gear_position, held_.brake, model_.cg_shift_ft());
-    if (g.main_contact) record_touchdown(evaluation());
-  }
+  if (!state_.touchdown.occurred) record_contacts();
 }
 
-void Aircraft::record_touchdown(const Evaluation& e) {
-  TouchdownRecord& t = state_.touchdown;
+void Aircraft::record_contacts() {
+  const GearLoads g = gear_loads(model_.data().gear, state_.body.x, AircraftModel::body_to_runway(state_.body.x),
+                                 held_.gear_position, held_.brake, model_.cg_shift_ft());
+  if (g.any_contact && !state_.first_contact.occurred) state_.first_contact = {contact_record(), !g.main_contact};
+  if (g.main_contact) state_.touchdown = contact_record();
+}
+
+TouchdownRecord Aircraft::contact_record() const {
+  TouchdownRecord t;
   const Eigen::Vector3d euler = state_.body.euler();
   t.occurred = true;
   t.time_s = state_.time_s;
   t.sink_rate_fps = (state_.body.attitude() * state_.body.velocity()).z();
   t.x_ft = state_.body.x[0];
   t.y_ft = state_.body.x[1];
-  t.airspeed_fps = e.air_velocity_body.norm();
+  t.airspeed_fps = evaluation().air_velocity_body.norm();
   t.theta_rad = euler[1];
   t.phi_rad = euler[0];
+  return t;
 }
 
 bool Aircraft::stop_height_reached() const { return -state_.body.x[2] <= model_.stop_height_ft(); }

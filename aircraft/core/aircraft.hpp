@@ -40,12 +40,20 @@ struct TouchdownRecord {
   double time_s = 0, sink_rate_fps = 0, x_ft = 0, y_ft = 0, airspeed_fps = 0, theta_rad = 0, phi_rad = 0;
 };
 
+// The first wheel contact of any strut. The nose wheel is 25.4 ft ahead of the CG and the mains 2.5 ft
+// behind it, so at a negative pitch attitude the nose wheel meets the runway first, often long before
+// the mains (`touchdown`, which keeps meaning the mains' first contact).
+struct FirstContactRecord : TouchdownRecord {
+  bool nose_first = false;  // the nose wheel alone carried load; false when a main wheel did (with it or not)
+};
+
 struct AircraftState {
   double time_s = 0;
   RigidBodyState body;
   std::array<EngineState, 2> engines{};  // left, right
   ControlState controls;
-  TouchdownRecord touchdown;
+  TouchdownRecord touchdown;         // the main wheels' first contact
+  FirstContactRecord first_contact;  // any wheel's: at or before `touchdown`
 };
 
 // What LOOP3 holds for the LOOP2 evaluations (the ambient air too: it changes by parts in 1e5 over a
@@ -144,10 +152,12 @@ class Aircraft {
   const Evaluation& evaluation() const;
   Kinematics kinematics() const;
   AvionicsSignals signals() const;
+  // The current state as a touchdown's record (occurred set): where, how fast it sinks, its attitude.
+  TouchdownRecord contact_record() const;
 
  private:
   void refresh_held(const ControlCommands& commands, const AtmosphereState& atmosphere);
-  void record_touchdown(const Evaluation& e);
+  void record_contacts();
 
   AircraftModel model_;
   AircraftState state_;

@@ -143,6 +143,72 @@ TEST_CASE("the approach ends in a touchdown and the gear carries a rollout to re
   CHECK(aircraft.evaluation().gear.normal_lb[1] > 5000);  // the mains carry the weight
 }
 
+namespace {
+
+// The approach trim put `height_ft` above the runway (CG) at the pitch attitude `theta_deg`, sinking
+// along the trim's flight path, flown on its trim controls until the main wheels touch.
+Aircraft descend_at_attitude(double theta_deg, double height_ft) {
+  AircraftConfig config;
+  config.stop_height_ft = -1e9;  // the gear, not the stop height, ends the descent
+  const TrimResult t = approach_trim(config);
+  AircraftState start = t.state;
+  const Eigen::Vector3d inertial = start.body.attitude() * Eigen::Vector3d(start.body.velocity());
+  start.body.set_attitude(quaternion_from_euler(0, rad(theta_deg), start.body.euler()[2]));
+  start.body.velocity() = start.body.attitude().inverse() * inertial;
+  start.body.rates().setZero();
+  start.body.x[2] = -height_ft;
+  Aircraft aircraft(config, start);
+  const ControlCommands hold = holding_commands(t.state.controls);
+  for (int i = 0; i < 400 && !aircraft.state().touchdown.occurred; ++i) aircraft.cycle(hold, {});
+  return aircraft;
+}
+
+}  // namespace
+
+TEST_CASE("nose low, the nose wheel's first contact comes before the mains' touchdown", "[simulation][contact]") {
+  const Aircraft aircraft = descend_at_attitude(-6, 14);
+  const TouchdownRecord& td = aircraft.state().touchdown;
+  const FirstContactRecord& first = aircraft.state().first_contact;
+  REQUIRE(td.occurred);
+  REQUIRE(first.occurred);
+  CHECK(first.nose_first);
+  INFO("first contact " << first.time_s << " s, x " << first.x_ft << " ft, sink " << first.sink_rate_fps
+                        << " ft/s, theta " << deg(first.theta_rad) << " deg; touchdown " << td.time_s << " s, x "
+                        << td.x_ft << " ft, sink " << td.sink_rate_fps << " ft/s, theta " << deg(td.theta_rad));
+  // 25.4 ft ahead of the CG at -6 deg, the nose wheel is 2.7 ft below the mains: it meets the runway
+  // while the CG is still above the mains' contact height, and its strut pitches the nose up.
+  CHECK(first.time_s < td.time_s);
+  CHECK(first.x_ft < td.x_ft);
+  CHECK(deg(first.theta_rad) == Approx(-6).margin(1));
+  CHECK(td.theta_rad > first.theta_rad);
+  CHECK(first.sink_rate_fps > 3);
+  CHECK(first.airspeed_fps == Approx(td.airspeed_fps).margin(10));
+  CHECK(std::abs(first.y_ft) < 1);
+  CHECK(std::abs(first.phi_rad) < rad(0.5));
+}
+
+TEST_CASE("nose high, the mains' touchdown is the first contact", "[simulation][contact]") {
+  // Close above the runway: away from its trim attitude, the nose pitches down within a second.
+  const Aircraft aircraft = descend_at_attitude(4, 9);
+  const TouchdownRecord& td = aircraft.state().touchdown;
+  const FirstContactRecord& first = aircraft.state().first_contact;
+  REQUIRE(td.occurred);
+  REQUIRE(first.occurred);
+  CHECK_FALSE(first.nose_first);
+  // The same LOOP2 step: the same record.
+  CHECK(first.time_s == td.time_s);
+  CHECK(first.x_ft == td.x_ft);
+  CHECK(first.y_ft == td.y_ft);
+  CHECK(first.sink_rate_fps == td.sink_rate_fps);
+  CHECK(first.airspeed_fps == td.airspeed_fps);
+  CHECK(first.theta_rad == td.theta_rad);
+  CHECK(first.phi_rad == td.phi_rad);
+  CHECK(deg(td.theta_rad) == Approx(4).margin(1));
+  CHECK(td.sink_rate_fps > 3);
+  // 9 ft up, the mains 8.15 ft below the CG at +4 deg: 0.85 ft of sink at the path's 12.7 ft/s.
+  CHECK(td.time_s == Approx(0.85 / 12.7).margin(kLoop2Seconds));
+}
+
 TEST_CASE("the stop height ends an operate run (IZ)", "[simulation]") {
   AircraftConfig config;
   config.stop_height_ft = 500;
