@@ -1,12 +1,15 @@
 #pragma once
 // Report documents for the tests, built the way the harness builds them (docs/reports.md).
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <iterator>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -32,6 +35,15 @@ inline std::vector<std::string> lines(const std::string& text) {
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
+}
+
+// The index of the first line containing every one of the needles (lines.size() when none does).
+inline std::size_t line_with(const std::vector<std::string>& all, std::initializer_list<std::string> needles) {
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (std::all_of(needles.begin(), needles.end(),
+                    [&](const std::string& n) { return all[i].find(n) != std::string::npos; }))
+      return i;
+  return all.size();
 }
 
 // The text between `open` and the next `close` after position `from`; empty when there is none.

@@ -10,19 +10,11 @@
 using nlohmann::json;
 using sharp::report::terminal_summary;
 using sharp::test::awkward_document;
+using sharp::test::line_with;
 using sharp::test::lines;
 using sharp::test::sample_document;
 
 namespace {
-
-// The index of the first line containing every one of the needles (lines.size() when none does).
-std::size_t line_with(const std::vector<std::string>& all, std::initializer_list<std::string> needles) {
-  for (std::size_t i = 0; i < all.size(); ++i)
-    if (std::all_of(needles.begin(), needles.end(),
-                    [&](const std::string& n) { return all[i].find(n) != std::string::npos; }))
-      return i;
-  return all.size();
-}
 
 json cell(const std::string& name, double max_lsb, bool pass) {
   auto c = sample_document(2)["divergence"][0];

@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "aircraft/units.hpp"
 #include "common/common_block.hpp"
 #include "harness/cells.hpp"
 
@@ -425,21 +426,36 @@ json navigation_error(const RunResult& r) {
   return {{"from_s", from_s}, {"configs", configs}};
 }
 
+json contact(const aircraft::TouchdownRecord& t) {
+  return {{"time_s", t.time_s}, {"x_ft", t.x_ft}, {"y_ft", t.y_ft}, {"sink_rate_fps", t.sink_rate_fps},
+          {"theta_deg", aircraft::deg(t.theta_rad)}};
+}
+
+// The mains' touchdown with the first wheel contact inside it: a nose-low landing may run on its nose
+// wheel long before the mains touch.
+json touchdown(const ConfigRun& c) {
+  if (!c.touchdown.occurred) return nullptr;
+  json out = contact(c.touchdown);
+  json first = nullptr;
+  if (c.first_contact.occurred) {
+    first = contact(c.first_contact);
+    first["gear"] = c.first_contact.nose_first ? "nose" : "main";
+  }
+  out["first_contact"] = first;
+  return out;
+}
+
 json configs(const RunResult& r) {
   json out = json::array();
   for (const ConfigRun& c : r.configs) {
     json forms = json::object();
     for (std::size_t i = 0; i < r.program->frame.size(); ++i)
       forms[std::string(r.program->frame[i])] = std::string(form_name(c.avionics->form(i)));
-    const aircraft::TouchdownRecord& t = c.touchdown;
-    const json touchdown = t.occurred ? json{{"time_s", t.time_s}, {"x_ft", t.x_ft}, {"y_ft", t.y_ft},
-                                             {"sink_rate_fps", t.sink_rate_fps}}
-                                      : json(nullptr);
     out.push_back({{"name", c.name},
                    {"forms", forms},
                    {"frames", c.frames},
                    {"stop", c.stop.empty() ? json(nullptr) : json(c.stop)},
-                   {"touchdown", touchdown}});
+                   {"touchdown", touchdown(c)}});
   }
   return out;
 }

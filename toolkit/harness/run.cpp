@@ -93,7 +93,10 @@ class Flight {
     aircraft_.loop3(flown);
     aircraft_.loop2(flown, first);
     aircraft_.loop2(flown, environment_.air_motion(aircraft_.kinematics(), kLoop2Seconds));
-    for (Station& s : stations_) s.run->touchdown = aircraft_.state().touchdown;
+    for (Station& s : stations_) {
+      s.run->touchdown = aircraft_.state().touchdown;
+      s.run->first_contact = aircraft_.state().first_contact;
+    }
     return !ended(terminate_cell);
   }
 
@@ -139,16 +142,7 @@ class Flight {
     // stop height, or when INPUT's cut-off IZ (the report's touchdown, section 3.3 (1)) ends the run:
     // the run's touchdown is then the stop.
     if (!aircraft_.state().touchdown.occurred) {
-      const aircraft::Kinematics k = aircraft_.kinematics();
-      aircraft::TouchdownRecord t;
-      t.occurred = true;
-      t.time_s = k.time_s;
-      t.sink_rate_fps = k.velocity_fps.z();
-      t.x_ft = k.position_ft.x();
-      t.y_ft = k.position_ft.y();
-      t.airspeed_fps = aircraft_.evaluation().air_velocity_body.norm();
-      t.theta_rad = k.euler_rad.y();
-      t.phi_rad = k.euler_rad.x();
+      const aircraft::TouchdownRecord t = aircraft_.contact_record();
       for (Station& s : stations_) {
         s.run->touchdown = t;
         s.run->touchdown_at_stop = true;

@@ -44,6 +44,9 @@ struct ConfigRun {
   // the report's touchdown cut-off) before any contact, where and how fast it sank there.
   aircraft::TouchdownRecord touchdown;
   bool touchdown_at_stop = false;
+  // Any wheel's first contact (the nose wheel's when it came down nose-low); not occurred when the
+  // flight stopped before a wheel touched.
+  aircraft::FirstContactRecord first_contact;
   double at(std::size_t frame, std::size_t column, std::size_t columns) const {
     return cells[frame * columns + column];
   }

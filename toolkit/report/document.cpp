@@ -218,6 +218,26 @@ Scenario read_scenario(const Field& f) {
   return s;
 }
 
+FirstContact read_first_contact(const Field& f) {
+  FirstContact c{f["gear"].string(), f["time_s"].number(), f["x_ft"].number(), f["y_ft"].number(),
+                 f["sink_rate_fps"].number(), f["theta_deg"].number()};
+  if (c.gear != "nose" && c.gear != "main")
+    f["gear"].fail(fmt::format("expected \"nose\" or \"main\", found \"{}\"", c.gear));
+  return c;
+}
+
+Touchdown read_touchdown(const Field& f) {
+  Touchdown t;
+  t.time_s = f["time_s"].number();
+  t.x_ft = f["x_ft"].number();
+  t.y_ft = f["y_ft"].number();
+  t.sink_rate_fps = f["sink_rate_fps"].number();
+  if (const auto theta = f.optional_member("theta_deg")) t.theta_deg = theta->number();
+  if (const auto first = f.optional_member("first_contact"); first && !first->is_null())
+    t.first_contact = read_first_contact(*first);
+  return t;
+}
+
 Config read_config(const Field& f) {
   Config c;
   c.name = f["name"].string();
@@ -227,8 +247,7 @@ Config read_config(const Field& f) {
   if (const auto frames = f.optional_member("frames")) c.frames = frames->count();
   if (const auto stop = f.optional_member("stop")) c.stop = optional_string(*stop);
   if (const auto touchdown = f.optional_member("touchdown"); touchdown && !touchdown->is_null())
-    c.touchdown = Touchdown{(*touchdown)["time_s"].number(), (*touchdown)["x_ft"].number(), (*touchdown)["y_ft"].number(),
-                            (*touchdown)["sink_rate_fps"].number()};
+    c.touchdown = read_touchdown(*touchdown);
   return c;
 }
 

@@ -91,14 +91,26 @@ std::vector<std::pair<std::string, std::string>> scenario_facts(const Document& 
   return facts;
 }
 
+// The wheel that met the runway first: the nose wheel's contact in full, since it may come far
+// ahead of the mains' touchdown; just "main wheels" when they were first.
+std::string first_contact_text(const std::optional<Touchdown>& t) {
+  if (!t || !t->first_contact) return "-";
+  const FirstContact& c = *t->first_contact;
+  if (c.gear == "main") return "main wheels";
+  return fmt::format("nose wheel first at {:.2f} s, x {:.1f} ft, sink {:.2f} ft/s", c.time_s, c.x_ft, c.sink_rate_fps);
+}
+
 Table configs_table(const Document& d) {
-  Table t({{"configuration"}, {"forms"}, {"frames", true}, {"stopped"}, {"touchdown"}});
+  Table t({{"configuration"}, {"forms"}, {"frames", true}, {"stopped"}, {"touchdown"}, {"theta (deg)", true},
+           {"first contact"}});
   for (const auto& c : d.configs) {
     const std::string touchdown =
         c.touchdown ? fmt::format("{:.2f} s, x {:.1f} ft, y {:.1f} ft, sink {:.2f} ft/s", c.touchdown->time_s,
                                   c.touchdown->x_ft, c.touchdown->y_ft, c.touchdown->sink_rate_fps)
                     : "-";
-    t.add({c.name, forms_summary(c), c.frames ? count(*c.frames) : "-", text_or_dash(c.stop), touchdown},
+    const std::string theta = c.touchdown && c.touchdown->theta_deg ? fixed(*c.touchdown->theta_deg, 2) : "-";
+    t.add({c.name, forms_summary(c), c.frames ? count(*c.frames) : "-", text_or_dash(c.stop), touchdown, theta,
+           first_contact_text(c.touchdown)},
           c.stop.has_value());
   }
   return t;
