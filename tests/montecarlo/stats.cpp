@@ -124,6 +124,39 @@ TEST_CASE("a campaign that lands: touchdown point and sink rate per run", "[mont
   CHECK_THAT(mc::statistics_csv(s), Catch::Contains("fixed,sink_rate,ft/s,,,6,"));
 }
 
+TEST_CASE("a landing campaign keeps the touchdown's attitude and which wheel touched first", "[montecarlo][touchdown]") {
+  const mc::Campaign c = mc::parse_campaign(kLanding, "landing.toml", sharp::stoland::program());
+  const mc::Layout layout(c);
+  const mc::RunRecord r = mc::fly(c, 0);
+  for (std::size_t k = 0; k < layout.configs; ++k) {
+    const double theta = r.values[layout.scalar(k, mc::kTouchdownTheta)];
+    INFO("touchdown theta " << theta << " deg");
+    // Unflared, the FPA hold arrives at theta -5..-10 deg: the nose wheel, 25.4 ft ahead of the CG,
+    // touches first and pitches the aircraft up a few degrees before the mains touch (or the stop).
+    CHECK(theta < 0);
+    CHECK(theta > -10);
+    CHECK(r.values[layout.scalar(k, mc::kNoseFirst)] == 1);
+  }
+  const mc::Statistics s = serial(c);
+  for (const char* config : {"float", "fixed"}) {
+    INFO(config);
+    const mc::Streaming theta = cell(s, config, "touchdown_theta").exact();
+    const mc::Streaming nose = cell(s, config, "nose_first").exact();
+    CHECK(theta.count() == 6);
+    CHECK(theta.max() > theta.min());
+    CHECK(nose.count() == 6);
+    CHECK(nose.mean() == 1);  // every unflared landing: the fraction of nose-first landings is 1
+  }
+  // The forms' difference, run by run, is kept as for the touchdown point.
+  CHECK(cell(s, "float-fixed", "touchdown_theta").exact().count() == 6);
+  CHECK(cell(s, "float-fixed", "nose_first").exact().mean() == 0);
+  const std::string csv = mc::statistics_csv(s);
+  CHECK_THAT(csv, Catch::Contains("fixed,touchdown_theta,deg,,,6,"));
+  CHECK_THAT(csv, Catch::Contains("fixed,nose_first,,,,6,1,0,1,0,1,1"));
+  CHECK(mc::statistics_json(c, s).dump().find("\"quantity\":\"nose_first\"") != std::string::npos);
+  CHECK_THAT(mc::statistics_html(c, s), Catch::Contains("nose_first"));
+}
+
 TEST_CASE("a run that does not touch down has no touchdown", "[montecarlo][touchdown]") {
   std::string text = kLanding;
   text.replace(text.find("duration_s = 75.0"), 17, "duration_s = 5.0");
@@ -133,6 +166,8 @@ TEST_CASE("a run that does not touch down has no touchdown", "[montecarlo][touch
   const mc::Statistics s = serial(c);
   CHECK(cell(s, "float", "touchdown_x").exact().count() == 0);
   CHECK(cell(s, "fixed", "sink_rate").exact().count() == 0);
+  CHECK(cell(s, "fixed", "touchdown_theta").exact().count() == 0);
+  CHECK(cell(s, "fixed", "nose_first").exact().count() == 0);  // no wheel touched: no sample
   CHECK(s.touchdowns().empty());
   CHECK_THAT(mc::statistics_html(c, s), Catch::Contains("no run touched down"));
 }

@@ -112,9 +112,11 @@ void replay(const mc::Campaign& c, std::uint64_t run) {
     }
     std::cout << fmt::format("  overflows {}, worst frame {} us, flown {} s\n", r.values[layout.scalar(k, 0)],
                              r.values[layout.scalar(k, 1)], r.values[layout.scalar(k, 2)]);
-    std::cout << fmt::format("  touchdown x {} ft, y {} ft, sink rate {} ft/s{}\n", r.values[layout.scalar(k, mc::kTouchdownX)],
-                             r.values[layout.scalar(k, mc::kTouchdownY)], r.values[layout.scalar(k, mc::kSinkRate)],
+    std::cout << fmt::format("  touchdown x {} ft, y {} ft, sink rate {} ft/s, theta {} deg{}\n",
+                             r.values[layout.scalar(k, mc::kTouchdownX)], r.values[layout.scalar(k, mc::kTouchdownY)],
+                             r.values[layout.scalar(k, mc::kSinkRate)], r.values[layout.scalar(k, mc::kTouchdownTheta)],
                              r.values[layout.scalar(k, mc::kTouchdownAtStop)] == 1 ? " (at the stop height)" : "");
+    std::cout << fmt::format("  nose wheel first {}\n", r.values[layout.scalar(k, mc::kNoseFirst)]);
     for (std::size_t t = 0; t < layout.transitions; ++t)
       std::cout << fmt::format("  {} at {} s\n", mc::transition_quantity(c.spec.transitions[t]),
                                r.values[layout.scalar(k, mc::kFirstTransition + t)]);

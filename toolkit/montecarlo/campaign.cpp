@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "aircraft/units.hpp"
 #include "harness/cells.hpp"
 #include "harness/run.hpp"
 #include "montecarlo/database.hpp"
@@ -102,7 +103,9 @@ void measure_run_scalars(const Campaign& c, const harness::RunResult& result, st
     values[layout.scalar(config, kTouchdownY)] = run.touchdown.y_ft;
     values[layout.scalar(config, kSinkRate)] = run.touchdown.sink_rate_fps;
     values[layout.scalar(config, kTouchdownAtStop)] = run.touchdown_at_stop ? 1.0 : 0.0;
+    values[layout.scalar(config, kTouchdownTheta)] = aircraft::deg(run.touchdown.theta_rad);
   }
+  if (run.first_contact.occurred) values[layout.scalar(config, kNoseFirst)] = run.first_contact.nose_first ? 1.0 : 0.0;
   for (std::size_t t = 0; t < layout.transitions; ++t) {
     const Transition tr = parse_transition(c.spec.transitions[t]);
     const int cell = *harness::find_cell(*c.program->block, tr.cell);

@@ -41,7 +41,7 @@ Campaign make_campaign(std::string text, const std::filesystem::path& file, harn
 // transitions (NaN if the cell never changed).
 struct Layout {
   std::size_t configs = 0, variables = 0, points = 0, transitions = 0;
-  static constexpr std::size_t kScalars = 7;
+  static constexpr std::size_t kScalars = 9;
   explicit Layout(const Campaign& c);
   std::size_t scalars() const { return kScalars + transitions; }
   std::size_t per_config() const { return variables * points + scalars(); }
@@ -63,12 +63,17 @@ inline constexpr std::array<RunScalar, Layout::kScalars> kRunScalars{{{"overflow
                                                                       {"touchdown_x", "ft"},
                                                                       {"touchdown_y", "ft"},
                                                                       {"sink_rate", "ft/s"},
-                                                                      {"touchdown_at_stop", ""}}};
+                                                                      {"touchdown_at_stop", ""},
+                                                                      {"touchdown_theta", "deg"},
+                                                                      {"nose_first", ""}}};
 // Where the touchdown's are among them, and the first transition (Layout::scalar's `which`).
 // touchdown_at_stop is 1 when the run's touchdown is its stop at the stop height, before the main
 // wheels touched (harness::ConfigRun::touchdown), 0 for a wheel contact: its mean is the fraction.
+// touchdown_theta is the pitch attitude there. nose_first is 1 when the nose wheel met the runway
+// before the mains (harness::ConfigRun::first_contact), 0 when a main wheel was first, NaN when no
+// wheel touched: its mean is the fraction of nose-first landings among the runs that touched.
 inline constexpr std::size_t kTouchdownX = 3, kTouchdownY = 4, kSinkRate = 5, kTouchdownAtStop = 6,
-                             kFirstTransition = Layout::kScalars;
+                             kTouchdownTheta = 7, kNoseFirst = 8, kFirstTransition = Layout::kScalars;
 // "transition.IGSENG": the quantity of a transition time.
 std::string transition_quantity(const std::string& cell);
 
