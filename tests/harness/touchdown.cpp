@@ -11,6 +11,7 @@
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
+#include "tests/support/fpa_hold_landing.hpp"
 #include "tests/support/sharp_process.hpp"
 
 using namespace sharp;
@@ -44,30 +45,6 @@ void check_document(const RunResult& r) {
   CHECK(touchdown["first_contact"]["gear"] == (c.first_contact.nose_first ? "nose" : "main"));
 }
 
-// Example 2's FPA hold, unflared at -6 deg from 632 ft, to the runway (tests/montecarlo/stats.cpp's),
-// with INPUT's touchdown cut-off IZ at 9 ft of CG height instead of 8.
-constexpr const char* kFpaHoldLanding = R"toml(
-name = "fpa-hold-landing"
-duration_s = 75.0
-ic_frames = 20
-[trim]
-veq_kt = 72.15
-height_ft = 632
-gamma_deg = -6.0
-flaps_deg = 40
-x_ft = -6036
-y_ft = -12
-[stl]
-IDS07 = -1
-IDS06 = -1
-IDS08 = -1
-"ID(7)" = 0
-"ID(9)" = -1
-IZ = -9.0
-[configs]
-fixed = "fixed"
-)toml";
-
 }  // namespace
 
 TEST_CASE("the glide-slope flare lands nose wheel first, a few tenths of a second before the mains",
@@ -94,7 +71,7 @@ TEST_CASE("the glide-slope flare lands nose wheel first, a few tenths of a secon
 }
 
 TEST_CASE("a run stopped at its touchdown cut-off keeps the nose wheel's contact before the stop", "[touchdown]") {
-  const Scenario s = parse_scenario(kFpaHoldLanding, "fpa-hold-landing.toml");
+  const Scenario s = parse_scenario(test::fpa_hold_cut_off_above_the_mains(), "fpa-hold-landing.toml");
   const RunResult r = run(stoland::program(), s);
   const ConfigRun& c = r.configs.front();
   CHECK(c.stop.find("touchdown cut-off") != std::string::npos);

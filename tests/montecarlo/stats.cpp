@@ -9,34 +9,15 @@
 #include "harness/run.hpp"
 #include "montecarlo/campaign.hpp"
 #include "montecarlo/results.hpp"
+#include "tests/support/fpa_hold_landing.hpp"
 
 namespace mc = sharp::montecarlo;
 
 namespace {
 
-// The report's Example 2 (the FPA hold at -6 deg from 632 ft, examples/autopilot/vertical-fpa-hold.toml)
-// flown until the main wheels touch the runway, some 60 s later, from dispersed initial conditions.
-constexpr const char* kLanding = R"toml(
-name = "landing"
-duration_s = 75.0
-ic_frames = 20
-seed = 1975
-
-[trim]
-veq_kt = 72.15
-height_ft = 632
-gamma_deg = -6.0
-flaps_deg = 40
-x_ft = -6036
-y_ft = -12
-
-[stl]
-IDS07 = -1
-IDS06 = -1
-IDS08 = -1
-"ID(7)" = 0
-"ID(9)" = -1
-
+// Example 2's FPA hold to the runway (tests/support/fpa_hold_landing.hpp) from dispersed initial
+// conditions.
+const std::string kLanding = std::string(sharp::test::kFpaHoldLanding) + R"toml(
 [configs]
 float = "float"
 fixed = "fixed"

@@ -10,6 +10,7 @@
 #include "report/report.hpp"
 #include "sample.hpp"
 #include "support/error.hpp"
+#include "tests/support/fpa_hold_landing.hpp"
 
 using nlohmann::json;
 using sharp::report::terminal_summary;
@@ -75,28 +76,7 @@ TEST_CASE("the glide-slope flare's report shows the nose wheel's contact and the
 TEST_CASE("a flight ended at its cut-off before the mains touched shows the nose wheel's contact too",
           "[touchdown]") {
   const Scratch s("touchdown-cutoff");
-  // Example 2's unflared FPA hold (theta about -8 deg) with INPUT's cut-off IZ at 9 ft of CG height:
-  // the nose wheel touches, then the cut-off ends the run with the mains still up.
-  const auto scenario = s.write("fpa-hold-landing.toml", R"toml(
-name = "fpa-hold-landing"
-duration_s = 75.0
-[trim]
-veq_kt = 72.15
-height_ft = 632
-gamma_deg = -6.0
-flaps_deg = 40
-x_ft = -6036
-y_ft = -12
-[stl]
-IDS07 = -1
-IDS06 = -1
-IDS08 = -1
-"ID(7)" = 0
-"ID(9)" = -1
-IZ = -9.0
-[configs]
-fixed = "fixed"
-)toml");
+  const auto scenario = s.write("fpa-hold-landing.toml", sharp::test::fpa_hold_cut_off_above_the_mains());
   const Flight f = compare_fixed(s, scenario.string());
   CHECK(f.out.find("the avionics set the touchdown cut-off") != std::string::npos);
   check_nose_first(f);

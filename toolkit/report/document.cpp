@@ -218,9 +218,18 @@ Scenario read_scenario(const Field& f) {
   return s;
 }
 
+void read_contact_point(const Field& f, ContactPoint& p) {
+  p.time_s = f["time_s"].number();
+  p.x_ft = f["x_ft"].number();
+  p.y_ft = f["y_ft"].number();
+  p.sink_rate_fps = f["sink_rate_fps"].number();
+}
+
 FirstContact read_first_contact(const Field& f) {
-  FirstContact c{f["gear"].string(), f["time_s"].number(), f["x_ft"].number(), f["y_ft"].number(),
-                 f["sink_rate_fps"].number(), f["theta_deg"].number()};
+  FirstContact c;
+  c.gear = f["gear"].string();
+  read_contact_point(f, c);
+  c.theta_deg = f["theta_deg"].number();
   if (c.gear != "nose" && c.gear != "main")
     f["gear"].fail(fmt::format("expected \"nose\" or \"main\", found \"{}\"", c.gear));
   return c;
@@ -228,10 +237,7 @@ FirstContact read_first_contact(const Field& f) {
 
 Touchdown read_touchdown(const Field& f) {
   Touchdown t;
-  t.time_s = f["time_s"].number();
-  t.x_ft = f["x_ft"].number();
-  t.y_ft = f["y_ft"].number();
-  t.sink_rate_fps = f["sink_rate_fps"].number();
+  read_contact_point(f, t);
   if (const auto theta = f.optional_member("theta_deg")) t.theta_deg = theta->number();
   if (const auto first = f.optional_member("first_contact"); first && !first->is_null())
     t.first_contact = read_first_contact(*first);

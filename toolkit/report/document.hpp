@@ -28,15 +28,19 @@ struct RoutineForm {
   std::string form;
 };
 
+// When and where a wheel met the runway, and how fast the CG sank there.
+struct ContactPoint {
+  double time_s = 0, x_ft = 0, y_ft = 0, sink_rate_fps = 0;
+};
+
 // The first wheel of any strut to meet the runway: the nose wheel's when the flight came down nose-low.
-struct FirstContact {
+struct FirstContact : ContactPoint {
   std::string gear;  // "nose" or "main"
-  double time_s = 0, x_ft = 0, y_ft = 0, sink_rate_fps = 0, theta_deg = 0;
+  double theta_deg = 0;
 };
 
 // Where the main wheels first met the runway (or the touchdown cut-off ended the flight before them).
-struct Touchdown {
-  double time_s = 0, x_ft = 0, y_ft = 0, sink_rate_fps = 0;
+struct Touchdown : ContactPoint {
   std::optional<double> theta_deg;            // optional member (older documents): the pitch attitude there
   std::optional<FirstContact> first_contact;  // optional member (older documents); null: no wheel touched
 };
