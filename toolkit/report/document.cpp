@@ -228,10 +228,10 @@ void read_contact_point(const Field& f, ContactPoint& p) {
 FirstContact read_first_contact(const Field& f) {
   FirstContact c;
   c.gear = f["gear"].string();
-  read_contact_point(f, c);
-  c.theta_deg = f["theta_deg"].number();
   if (c.gear != "nose" && c.gear != "main")
     f["gear"].fail(fmt::format("expected \"nose\" or \"main\", found \"{}\"", c.gear));
+  read_contact_point(f, c);
+  c.theta_deg = f["theta_deg"].number();
   return c;
 }
 
