@@ -218,6 +218,32 @@ Scenario read_scenario(const Field& f) {
   return s;
 }
 
+void read_contact_point(const Field& f, ContactPoint& p) {
+  p.time_s = f["time_s"].number();
+  p.x_ft = f["x_ft"].number();
+  p.y_ft = f["y_ft"].number();
+  p.sink_rate_fps = f["sink_rate_fps"].number();
+}
+
+FirstContact read_first_contact(const Field& f) {
+  FirstContact c;
+  c.gear = f["gear"].string();
+  if (c.gear != "nose" && c.gear != "main")
+    f["gear"].fail(fmt::format("expected \"nose\" or \"main\", found \"{}\"", c.gear));
+  read_contact_point(f, c);
+  c.theta_deg = f["theta_deg"].number();
+  return c;
+}
+
+Touchdown read_touchdown(const Field& f) {
+  Touchdown t;
+  read_contact_point(f, t);
+  if (const auto theta = f.optional_member("theta_deg")) t.theta_deg = theta->number();
+  if (const auto first = f.optional_member("first_contact"); first && !first->is_null())
+    t.first_contact = read_first_contact(*first);
+  return t;
+}
+
 Config read_config(const Field& f) {
   Config c;
   c.name = f["name"].string();
@@ -227,8 +253,7 @@ Config read_config(const Field& f) {
   if (const auto frames = f.optional_member("frames")) c.frames = frames->count();
   if (const auto stop = f.optional_member("stop")) c.stop = optional_string(*stop);
   if (const auto touchdown = f.optional_member("touchdown"); touchdown && !touchdown->is_null())
-    c.touchdown = Touchdown{(*touchdown)["time_s"].number(), (*touchdown)["x_ft"].number(), (*touchdown)["y_ft"].number(),
-                            (*touchdown)["sink_rate_fps"].number()};
+    c.touchdown = read_touchdown(*touchdown);
   return c;
 }
 
