@@ -65,6 +65,39 @@ const Exception* explaining(const RunResult& r, const ConfigRun& a, std::size_t 
   return nullptr;
 }
 
+// The discrete's two histories differ at frame k only in when they change: each form's value at k is
+// one the other holds within `window` frames of k.
+bool shifted_at(const ConfigRun& a, const ConfigRun& b, std::size_t column, std::size_t columns, std::size_t frames,
+                std::size_t k, std::size_t window) {
+  const double va = a.at(k, column, columns), vb = b.at(k, column, columns);
+  if (va == vb) return false;
+  const std::size_t from = k > window ? k - window : 0, to = std::min(frames, k + window + 1);
+  const auto holds = [&](const ConfigRun& c, double v) {
+    for (std::size_t j = from; j < to; ++j)
+      if (c.at(j, column, columns) == v) return true;
+    return false;
+  };
+  return holds(b, va) && holds(a, vb);
+}
+
+// Whether every frame where `beyond` holds lies within the declared window after a shifted change of
+// the tolerance's discrete (Tolerance::transition).
+template <class Beyond>
+bool within_transition(const RunResult& r, const ConfigRun& a, const ConfigRun& b, const Tolerance& t, std::size_t frames,
+                       Beyond beyond) {
+  const std::optional<int> cell = find_cell(*r.program->block, t.transition);
+  const auto it = cell ? std::find(r.cells.begin(), r.cells.end(), *cell) : r.cells.end();
+  if (it == r.cells.end() || t.transition_frames <= 0) return false;
+  const auto column = static_cast<std::size_t>(it - r.cells.begin());
+  const auto window = static_cast<std::size_t>(t.transition_frames);
+  std::optional<std::size_t> last;
+  for (std::size_t k = 0; k < frames; ++k) {
+    if (shifted_at(a, b, column, r.cells.size(), frames, k, window)) last = k;
+    if (beyond(k) && (!last || k - *last > window)) return false;
+  }
+  return true;
+}
+
 std::string_view why_of(const Tolerance& t) { return t.loop_lsb > t.lsb ? t.loop_why : t.why; }
 
 json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
@@ -89,10 +122,12 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
     // An angle in degrees differs the short way round: a heading of 359.9 against 0.1 (IPSIA is 0..360)
     // is 0.2 deg apart, and no two forms' angles differ by half a turn within any tolerance.
     const bool angle = spec && spec->unit == "deg";
-    Difference d = difference(frames, tol_lsb * lsb, [&](std::size_t k) {
+    const auto signed_difference = [&](std::size_t k) {
       const double e = a.at(k, i, n) - b.at(k, i, n);
       return angle ? std::remainder(e, 360.0) : e;
-    });
+    };
+    const auto cell_difference = [&](std::size_t k) { return std::fabs(signed_difference(k)); };
+    Difference d = difference(frames, tol_lsb * lsb, signed_difference);
     if (exact && !d.first_beyond) {  // the same value in another pattern (-0 and +0) is a divergence too
       for (std::size_t k = 0; k < frames && !d.first_beyond; ++k)
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
@@ -101,7 +136,14 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
     const std::string_view open =
         d.first_beyond && !why && lockstep && !exact && named == tol.cells.end() && declared ? declared->open_in_lockstep
                                                                                               : std::string_view{};
-    const bool pass = !d.first_beyond || why || !open.empty();
+    const std::string_view shifted =
+        d.first_beyond && !why && open.empty() && !exact && named == tol.cells.end() && declared &&
+                !declared->transition.empty() &&
+                within_transition(r, a, b, *declared, frames,
+                                  [&](std::size_t k) { return cell_difference(k) > tol_lsb * lsb; })
+            ? declared->transition_why
+            : std::string_view{};
+    const bool pass = !d.first_beyond || why || !open.empty() || !shifted.empty();
     if (!pass)
       failures.push_back(fmt::format("{} differs between {} and {} by {:.6g} {} ({:.3g} LSB) at {:.2f} s",
                                      r.cell_names[i], a.name, b.name, d.max_abs, spec ? spec->unit : "",
@@ -122,7 +164,10 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"tolerance_lsb", tol_lsb},
                    {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
                    {"pass", pass},
-                   {"exception", why ? json(std::string(why->why)) : open.empty() ? json(nullptr) : json(std::string(open))}});
+                   {"exception", why              ? json(std::string(why->why))
+                                 : !open.empty()    ? json(std::string(open))
+                                 : !shifted.empty() ? json(std::string(shifted))
+                                                    : json(nullptr)}});
   }
   return out;
 }
@@ -156,6 +201,46 @@ json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, j
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
                    {"pass", pass}});
   }
+  return out;
+}
+
+// Two configurations' touchdowns, each quantity against the scenario's [tolerance] touchdown (zero
+// between forms without float, where the flights are the same to the bit); a float pair without a
+// touchdown tolerance is shown and not judged.
+json touchdown_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
+  const ConfigRun& a = r.configs[ia];
+  const ConfigRun& b = r.configs[ib];
+  const bool exact = !uses_float(*a.avionics) && !uses_float(*b.avionics);
+  const std::optional<TouchdownTolerance> bound = exact ? TouchdownTolerance{} : r.scenario->tolerances.touchdown;
+  const aircraft::TouchdownRecord &ta = a.touchdown, &tb = b.touchdown;
+  json out = {{"a", a.name}, {"b", b.name}, {"judged", bound.has_value()}};
+  if (ta.occurred != tb.occurred) {
+    out["pass"] = !bound;
+    if (bound)
+      failures.push_back(fmt::format("touchdown: {} {} and {} {}", a.name, ta.occurred ? "touched down" : "did not touch down",
+                                     b.name, tb.occurred ? "did" : "did not"));
+    return out;
+  }
+  bool pass = true;
+  json quantities = json::array();
+  const auto judge = [&](std::string_view name, std::string_view unit, double va, double vb, double TouchdownTolerance::*limit) {
+    const double d = std::fabs(va - vb);
+    const bool ok = !bound || d <= (*bound).*limit;
+    if (!ok)
+      failures.push_back(fmt::format("touchdown {} differs between {} and {} by {:.4g} {} (tolerance {:.4g})", name, a.name,
+                                     b.name, d, unit, (*bound).*limit));
+    pass = pass && ok;
+    quantities.push_back({{"name", name}, {"unit", unit}, {"a", va}, {"b", vb}, {"difference", d},
+                          {"tolerance", bound ? json((*bound).*limit) : json(nullptr)}, {"pass", ok}});
+  };
+  if (ta.occurred) {
+    judge("x", "ft", ta.x_ft, tb.x_ft, &TouchdownTolerance::x_ft);
+    judge("y", "ft", ta.y_ft, tb.y_ft, &TouchdownTolerance::y_ft);
+    judge("sink_rate", "ft/s", ta.sink_rate_fps, tb.sink_rate_fps, &TouchdownTolerance::sink_fps);
+    judge("time", "s", ta.time_s, tb.time_s, &TouchdownTolerance::time_s);
+  }
+  out["quantities"] = quantities;
+  out["pass"] = pass;
   return out;
 }
 
@@ -451,10 +536,12 @@ nlohmann::json comparison_document(const RunResult& r) {
   json failures = json::array();
   json divergence = json::array();
   json trajectory = json::array();
+  json touchdown = json::array();
   for (std::size_t i = 0; i < r.configs.size(); ++i)
     for (std::size_t j = i + 1; j < r.configs.size(); ++j) {
       for (json& d : cell_divergence(r, i, j, failures)) divergence.push_back(std::move(d));
       for (json& d : trajectory_divergence(r, i, j, failures)) trajectory.push_back(std::move(d));
+      touchdown.push_back(touchdown_divergence(r, i, j, failures));
     }
   std::size_t frames = 0;
   for (const ConfigRun& c : r.configs) frames = std::max(frames, c.frames);
@@ -476,6 +563,7 @@ nlohmann::json comparison_document(const RunResult& r) {
       {"configs", configs(r)},
       {"divergence", divergence},
       {"trajectory_divergence", trajectory},
+      {"touchdown_divergence", touchdown},
       {"overflows", overflows(r, failures)},
       {"core", core(r, *emulated)},
       {"cycles", cycles(r, failures)},

@@ -249,8 +249,28 @@ std::vector<Configuration> read_configs(const Reader& r, const toml::table& t) {
   return configs;
 }
 
+constexpr std::array<std::pair<std::string_view, double TouchdownTolerance::*>, 4> kTouchdownKeys{{
+    {"x_ft", &TouchdownTolerance::x_ft},
+    {"y_ft", &TouchdownTolerance::y_ft},
+    {"sink_fps", &TouchdownTolerance::sink_fps},
+    {"time_s", &TouchdownTolerance::time_s}}};
+
+// Every key is required: a tolerance left out would otherwise read as zero, or as no bound at all.
+TouchdownTolerance read_touchdown(const Reader& r, const toml::table& t) {
+  r.keys(t, {"x_ft", "y_ft", "sink_fps", "time_s"}, "[tolerance] touchdown");
+  TouchdownTolerance out;
+  for (const auto& [key, field] : kTouchdownKeys) {
+    const toml::node* n = t.get(key);
+    if (!n) r.fail(t, fmt::format("touchdown needs '{}' (x_ft, y_ft, sink_fps and time_s)", key));
+    out.*field = r.number(*n, key);
+    if (out.*field < 0) r.fail(*n, "a tolerance is 0 or more");
+  }
+  return out;
+}
+
 void read_tolerances(const Reader& r, const toml::table& t, Tolerances& tol) {
-  r.keys(t, {"lsb", "cells", "trajectory"}, "[tolerance]");
+  r.keys(t, {"lsb", "cells", "trajectory", "touchdown"}, "[tolerance]");
+  if (const toml::table* touchdown = r.table(t, "touchdown")) tol.touchdown = read_touchdown(r, *touchdown);
   r.number(t, "lsb", tol.lsb);
   const auto map = [&](std::string_view key, std::map<std::string, double, std::less<>>& out) {
     if (const toml::table* m = r.table(t, key))
@@ -646,6 +666,11 @@ std::string write_scenario(const Scenario& s) {
   };
   if (!s.tolerances.cells.empty()) out += fmt::format("cells = {}\n", map(s.tolerances.cells));
   if (!s.tolerances.trajectory.empty()) out += fmt::format("trajectory = {}\n", map(s.tolerances.trajectory));
+  if (const auto& td = s.tolerances.touchdown) {
+    std::string t;
+    for (const auto& [key, field] : kTouchdownKeys) t += fmt::format("{}{} = {}", t.empty() ? "" : ", ", key, number_text((*td).*field));
+    out += fmt::format("touchdown = {{ {} }}\n", t);
+  }
   if (s.compare.navigation_from_s != 0)
     out += fmt::format("\n[compare]\nnavigation_from_s = {}\n", number_text(s.compare.navigation_from_s));
   write_outputs(out, s.outputs);

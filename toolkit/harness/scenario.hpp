@@ -34,10 +34,18 @@ struct Event {
   std::vector<CellValue> set;
 };
 
+// How far apart two configurations' touchdowns (ConfigRun::touchdown) may be when a float form flies
+// in one of them; between the others they agree exactly.
+struct TouchdownTolerance {
+  double x_ft = 0, y_ft = 0, sink_fps = 0, time_s = 0;
+  bool operator==(const TouchdownTolerance&) const = default;
+};
+
 struct Tolerances {
   double lsb = 4.0;  // float against fixed or 1819A, per cell, unless `cells` says otherwise
   std::map<std::string, double, std::less<>> cells;       // LSBs
   std::map<std::string, double, std::less<>> trajectory;  // physical units, per variable
+  std::optional<TouchdownTolerance> touchdown;  // none: a float form's touchdown is not judged
 };
 
 // [compare]: how `sharp compare` measures (docs/scenarios.md).
