@@ -305,6 +305,7 @@ harness::Program build() {
   p.terminate_cell = cell::IDS44.name;
   p.stored_trajectory = stored_trajectory();
   derive_loop_tolerances(registered(p, "G4DBEG"), p.routine("COMFIL"));
+  derive_loop_tolerances(p);  // the 4D laws', from G4DBEG's
   return p;
 }
 

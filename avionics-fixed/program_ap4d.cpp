@@ -2,11 +2,20 @@
 // their cells, the float-against-fixed tolerances and their reasons, and the gains as BLOCK DATA.
 #include "avionics-fixed/program_ap4d.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "avionics-fixed/ap4d.hpp"
+#include "avionics-fixed/program_g4dbeg.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/ap4d.hpp"
+#include "common/common_block.hpp"
+#include "harness/cells.hpp"
+#include "support/error.hpp"
 
 namespace sharp::stoland {
 namespace {
@@ -107,7 +116,81 @@ std::vector<std::pair<int, double>> ap4d_block_data() {
   };
 }
 
+
+double block_value(const std::vector<std::pair<int, double>>& block_data, int cell) {
+  for (const auto& [number, value] : block_data)
+    if (number == cell) return value;
+  throw Error(fmt::format("the 4D BLOCK DATA has no cell {}", cell));
+}
+
+double lsb_of(std::string_view cell) {
+  const common::CommonBlock& block = stl::table();
+  return block.covering(*harness::find_cell(block, cell))->lsb();
+}
+
+harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell) {
+  for (harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) return t;
+  return r.tolerances.emplace_back(harness::Tolerance{cell, 0, {}});
+}
+
+constexpr std::string_view kCrossRateLoop =
+    "one call's, plus COMFIL's closed-loop bound on the velocities it rotates (|dV| <= sqrt 2 times the larger "
+    "axis's) and G4DBEG's on the course (V dpsi at the inputs' 250 ft/s)";
+constexpr std::string_view kBankLoop =
+    "one call's, plus G4DBEG's closed-loop bounds on the reference bank and K_y times the cross-track error's, "
+    "and K_ydot times the cross-track rate's";
+constexpr std::string_view kCommandedSpeedLoop = "the speed command IG4VC copied: G4DBEG's closed-loop bound on it";
+constexpr std::string_view kPathErrorLoop = "-IG4EH limited: G4DBEG's closed-loop bound on the height error";
+constexpr std::string_view kTurnEntry =
+    "G4DBEG enters the turn (IG4ARC) or the approach modes capture (IRMODE) a frame apart: the bank reference "
+    "steps by V**2 / g R there, the command with it, for the frame between the two forms' decisions";
+constexpr std::string_view kCapture =
+    "RMLS's intercept test on the float form's deviation, a hair from the fixed one's, passes a frame apart: "
+    "the roll mode word changes from 4D (1) to lateral MLS (14) a frame later or earlier (the MLS start: the "
+    "float form a frame later, at 86.00 s)";
+constexpr int kTurnEntryFrames = 1;
+constexpr double kFastestFps = 250;  // the velocities' interval (AP4DLT's inputs)
+
 }  // namespace
+
+void derive_loop_tolerances(harness::Program& p) {
+  const harness::RoutineSpec& comfil = p.routine("COMFIL");
+  harness::RoutineSpec* g4dbeg = nullptr;
+  harness::RoutineSpec *ap4dlt = nullptr, *ap4dsp = nullptr, *ap4dvt = nullptr, *apexec = nullptr;
+  for (harness::RoutineSpec& r : p.routines) {
+    if (r.name == "APEXEC") apexec = &r;
+    if (r.name == "G4DBEG") g4dbeg = &r;
+    if (r.name == "AP4DLT") ap4dlt = &r;
+    if (r.name == "AP4DSP") ap4dsp = &r;
+    if (r.name == "AP4DVT") ap4dvt = &r;
+  }
+  if (!g4dbeg || !ap4dlt || !ap4dsp || !ap4dvt || !apexec)
+    throw Error("the 4D loop bounds need G4DBEG, AP4DLT, AP4DSP, AP4DVT and APEXEC");
+  const std::vector<std::pair<int, double>> gains = ap4d_block_data();
+  harness::Tolerance& rate = declared(*ap4dlt, "IG4EYD");
+  const double velocity = std::max(in_counts(tolerance(comfil, "IXDNAV"), "IG4EYD"),
+                                   in_counts(tolerance(comfil, "IYDNAV"), "IG4EYD"));
+  const double course_rad = std::max(tolerance(*g4dbeg, "IG4PSR").lsb, tolerance(*g4dbeg, "IG4PSR").loop_lsb) *
+                            lsb_of("IG4PSR") * std::numbers::pi / 180;
+  rate.loop_lsb = rate.lsb + std::ceil(std::numbers::sqrt2 * velocity) + std::ceil(kFastestFps * course_rad / lsb_of("IG4EYD"));
+  rate.loop_why = kCrossRateLoop;
+  harness::Tolerance& bank = declared(*ap4dlt, "IPHCOM");
+  const double cross_ft = std::max(tolerance(*g4dbeg, "IG4EY").lsb, tolerance(*g4dbeg, "IG4EY").loop_lsb) * lsb_of("IG4EY");
+  bank.loop_lsb = bank.lsb + in_counts(tolerance(*g4dbeg, "IG4PHR"), "IPHCOM") +
+                  std::ceil(block_value(gains, cell::IKG4Y.number) * cross_ft / lsb_of("IPHCOM")) +
+                  std::ceil(block_value(gains, cell::IKG4YD.number) * rate.loop_lsb * lsb_of("IG4EYD") / lsb_of("IPHCOM"));
+  bank.loop_why = kBankLoop;
+  bank.transitions = {"IG4ARC", "IRMODE"}, bank.transition_frames = kTurnEntryFrames, bank.transition_why = kTurnEntry;
+  harness::Tolerance& reference = declared(*g4dbeg, "IG4PHR");
+  reference.transitions = {"IG4ARC"}, reference.transition_frames = kTurnEntryFrames, reference.transition_why = kTurnEntry;
+  harness::Tolerance& roll_mode = declared(*apexec, "IRMODE");
+  roll_mode.transitions = {"IRMODE"}, roll_mode.transition_frames = kTurnEntryFrames, roll_mode.transition_why = kCapture;
+  harness::Tolerance& speed = declared(*ap4dsp, "IASDSP");
+  speed.loop_lsb = in_counts(tolerance(*g4dbeg, "IG4VC"), "IASDSP"), speed.loop_why = kCommandedSpeedLoop;
+  harness::Tolerance& path = declared(*ap4dvt, "IBKHE");
+  path.loop_lsb = in_counts(tolerance(*g4dbeg, "IG4EH"), "IBKHE"), path.loop_why = kPathErrorLoop;
+}
 
 Area ap4d_area() { return {{ap4dvt(), ap4dlt(), ap4dsp()}, {"AP4DVT", "AP4DLT", "AP4DSP"}, ap4d_block_data()}; }
 

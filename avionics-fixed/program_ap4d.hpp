@@ -9,4 +9,9 @@ namespace sharp::stoland {
 // ROLATT and TASS, which fly what it commands; it reads G4DBEG's errors.
 Area ap4d_area();
 
+// The 4D laws' closed-loop bounds, from COMFIL's and G4DBEG's (program_g4dbeg.hpp): AP4DLT's cross-
+// track rate and bank command, AP4DSP's speed select, AP4DVT's path error; and the turn entry and the
+// approach capture a frame apart (Tolerance::transitions). Called once all are registered.
+void derive_loop_tolerances(harness::Program& p);
+
 }  // namespace sharp::stoland

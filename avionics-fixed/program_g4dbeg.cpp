@@ -50,19 +50,6 @@ constexpr std::string_view kHorizontalLoop =
 constexpr std::string_view kHeightLoop = "one call's, plus the navigation height's closed-loop bound (COMFIL's IHNAV)";
 constexpr std::string_view kSpeedLoop = "one call's, plus the along-track error's closed-loop bound (IG4DS) times K_s";
 
-const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_view cell) {
-  for (const harness::Tolerance& t : r.tolerances)
-    if (t.cell == cell) return t;
-  throw Error(fmt::format("{} declares no tolerance for {}", r.name, cell));
-}
-
-// A loop bound of `from` in physical units, as counts of `cell`.
-double in_counts(const harness::Tolerance& from, std::string_view cell) {
-  const common::CommonBlock& block = stl::table();
-  const double physical = from.loop_lsb * block.covering(*harness::find_cell(block, from.cell))->lsb();
-  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
-}
-
 void add_loop(harness::RoutineSpec& r, std::string_view cell, double carried, std::string_view why) {
   for (harness::Tolerance& t : r.tolerances)
     if (t.cell == cell) {
@@ -72,6 +59,18 @@ void add_loop(harness::RoutineSpec& r, std::string_view cell, double carried, st
 }
 
 }  // namespace
+
+const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_view cell) {
+  for (const harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) return t;
+  throw Error(fmt::format("{} declares no tolerance for {}", r.name, cell));
+}
+
+double in_counts(const harness::Tolerance& from, std::string_view cell) {
+  const common::CommonBlock& block = stl::table();
+  const double physical = std::max(from.lsb, from.loop_lsb) * block.covering(*harness::find_cell(block, from.cell))->lsb();
+  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
+}
 
 harness::RoutineSpec g4dbeg_routine() {
   harness::RoutineSpec r = spec("G4DBEG",

@@ -14,4 +14,9 @@ harness::RoutineSpec g4dbeg_routine();
 // track bound times K_s. Called once both are registered.
 void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::RoutineSpec& comfil);
 
+// The tolerance a routine declares for a cell (sharp::Error when it declares none), and its bound in
+// the closed loop (the larger of one call's and the loop's) in counts of another cell, rounded up.
+const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_view cell);
+double in_counts(const harness::Tolerance& from, std::string_view cell);
+
 }  // namespace sharp::stoland

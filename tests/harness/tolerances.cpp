@@ -163,10 +163,12 @@ TEST_CASE("a discrete decision a few frames apart explains the transient that fo
     for (RoutineSpec& routine : program.routines)
       for (Tolerance& t : routine.tolerances)
         if (t.cell == cell) {
-          t.transition = "IRMODE", t.transition_frames = 3, t.transition_why = "the capture a frame apart";
+          // One call's bound alone: the transient must not hide under the 4D laws' derived loop bound.
+          t.loop_lsb = 0;
+          t.transitions = {"IRMODE"}, t.transition_frames = 3, t.transition_why = "the capture a frame apart";
           return;
         }
-    program.routines.front().tolerances.push_back({cell, 0, {}, 0, {}, {}, "IRMODE", 3, "the capture a frame apart"});
+    program.routines.front().tolerances.push_back({cell, 0, {}, 0, {}, {}, {"IRMODE"}, 3, "the capture a frame apart"});
   };
   declare("IPHCOM");
   declare("IRMODE");

@@ -81,18 +81,22 @@ bool shifted_at(const ConfigRun& a, const ConfigRun& b, std::size_t column, std:
 }
 
 // Whether every frame where `beyond` holds lies within the declared window after a shifted change of
-// the tolerance's discrete (Tolerance::transition).
+// one of the tolerance's discretes (Tolerance::transitions).
 template <class Beyond>
 bool within_transition(const RunResult& r, const ConfigRun& a, const ConfigRun& b, const Tolerance& t, std::size_t frames,
                        Beyond beyond) {
-  const std::optional<int> cell = find_cell(*r.program->block, t.transition);
-  const auto it = cell ? std::find(r.cells.begin(), r.cells.end(), *cell) : r.cells.end();
-  if (it == r.cells.end() || t.transition_frames <= 0) return false;
-  const auto column = static_cast<std::size_t>(it - r.cells.begin());
+  std::vector<std::size_t> columns;
+  for (std::string_view name : t.transitions) {
+    const std::optional<int> cell = find_cell(*r.program->block, name);
+    const auto it = cell ? std::find(r.cells.begin(), r.cells.end(), *cell) : r.cells.end();
+    if (it != r.cells.end()) columns.push_back(static_cast<std::size_t>(it - r.cells.begin()));
+  }
+  if (columns.empty() || t.transition_frames <= 0) return false;
   const auto window = static_cast<std::size_t>(t.transition_frames);
   std::optional<std::size_t> last;
   for (std::size_t k = 0; k < frames; ++k) {
-    if (shifted_at(a, b, column, r.cells.size(), frames, k, window)) last = k;
+    for (std::size_t column : columns)
+      if (shifted_at(a, b, column, r.cells.size(), frames, k, window)) last = k;
     if (beyond(k) && (!last || k - *last > window)) return false;
   }
   return true;
@@ -138,7 +142,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                                                                                               : std::string_view{};
     const std::string_view shifted =
         d.first_beyond && !why && open.empty() && !exact && named == tol.cells.end() && declared &&
-                !declared->transition.empty() &&
+                !declared->transitions.empty() &&
                 within_transition(r, a, b, *declared, frames,
                                   [&](std::size_t k) { return cell_difference(k) > tol_lsb * lsb; })
             ? declared->transition_why

@@ -90,12 +90,12 @@ struct Tolerance {
   std::string_view open_in_lockstep = {};
   // A discrete decision (a mode word) the forms may take a few frames apart, the float value a hair
   // the other side of a threshold the fixed one crosses, and the transient that follows. Non-empty: the
-  // discrete's cell. `sharp compare` explains this cell's divergence beyond its bound (status
+  // discretes' cells. `sharp compare` explains this cell's divergence beyond its bound (status
   // "exception", with `transition_why`) when every frame beyond it lies within `transition_frames`
-  // after a frame where the discrete's two histories differ only in when they change: each form's
-  // value there is one the other holds within that many frames. A decision one form never takes stays
-  // a failure.
-  std::string_view transition = {};
+  // after a frame where one of the discretes' two histories differ only in when they change: each
+  // form's value there is one the other holds within that many frames. A decision one form never
+  // takes stays a failure.
+  std::vector<std::string_view> transitions = {};
   int transition_frames = 0;
   std::string_view transition_why = {};
 };
