@@ -3,7 +3,8 @@
 // from its Example 5 state in the MLS region, FULL AUTO pressed in the thirtieth cycle after the MLS
 // button in the tenth, to touchdown in all three forms: the 4D modes engage on every axis and fly
 // without a stall, the guidance follows the trajectory, the glide slope and the lateral MLS mode take
-// over on the final, the flare lands below 5 ft/s, and the fixed form and the listing fly to the bit.
+// over on the final, the flare lands below 5 ft/s, the fixed form and the listing fly to the bit, and
+// the verdict's touchdowns agree within the examples' [tolerance] touchdown.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
 
@@ -126,9 +128,26 @@ void lands(const std::string& example, Bounds bounds) {
     CHECK(c.touchdown.sink_rate_fps > -1);
     CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);
   }
-  const ConfigRun& floating = config(r, "float");
-  CHECK(std::abs(floating.touchdown.x_ft - fixed.touchdown.x_ft) < 75);
-  CHECK(std::abs(floating.touchdown.time_s - fixed.touchdown.time_s) < 1);
+  // The verdict's touchdowns: every pair within the example's [tolerance] touchdown (the float form's
+  // against the others', derived in the example), fixed and 1819A exactly; and in mode both the lockstep
+  // cells of fixed and 1819A to the bit.
+  REQUIRE(s.mode == CompareMode::both);
+  const nlohmann::json doc = comparison_document(r);
+  REQUIRE(doc["touchdown_divergence"].size() == 3);
+  for (const auto& t : doc["touchdown_divergence"]) {
+    INFO(t.dump());
+    CHECK(t["judged"] == true);
+    CHECK(t["pass"] == true);
+  }
+  std::size_t exact = 0;
+  for (const auto& d : doc["divergence"])
+    if ((d["a"] == "fixed" && d["b"] == "1819") || (d["a"] == "1819" && d["b"] == "fixed")) {
+      INFO(d["name"]);
+      CHECK(d["max_abs"] == 0.0);
+      CHECK(d["pass"] == true);
+      ++exact;
+    }
+  CHECK(exact == r.cells.size());
 }
 
 }  // namespace
