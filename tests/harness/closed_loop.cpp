@@ -7,6 +7,7 @@
 
 #include "aircraft/core/trim.hpp"
 #include "avionics-fixed/program.hpp"
+#include "fixtures.hpp"
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
@@ -43,17 +44,8 @@ set = { IPHCOM = 10.0 }
                         "test.toml");
 }
 
-const ConfigRun& config(const RunResult& r, const std::string& name) {
-  const auto it = std::find_if(r.configs.begin(), r.configs.end(), [&](const ConfigRun& c) { return c.name == name; });
-  REQUIRE(it != r.configs.end());
-  return *it;
-}
-
-std::size_t column(const RunResult& r, const std::string& cell) {
-  const auto it = std::find(r.cell_names.begin(), r.cell_names.end(), cell);
-  REQUIRE(it != r.cell_names.end());
-  return static_cast<std::size_t>(it - r.cell_names.begin());
-}
+using fixtures::column;
+using fixtures::config;
 
 }  // namespace
 

@@ -1,11 +1,16 @@
 #include "fixtures.hpp"
 
+#include <algorithm>
 #include <ratio>
+
+#include <catch2/catch.hpp>
 
 #include "avionics-fixed/program.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "common/common_block.hpp"
 #include "fixed/fixed.hpp"
+#include "harness/scenario.hpp"
+#include "support/error.hpp"
 
 namespace sharp::harness::fixtures {
 
@@ -78,6 +83,31 @@ const Program& undeclared_output_program() {
     return program;
   }();
   return p;
+}
+
+const ConfigRun& config(const RunResult& r, const std::string& name) {
+  const auto it = std::find_if(r.configs.begin(), r.configs.end(), [&](const ConfigRun& c) { return c.name == name; });
+  REQUIRE(it != r.configs.end());
+  return *it;
+}
+
+ConfigRun& config(RunResult& r, const std::string& name) {
+  return const_cast<ConfigRun&>(config(static_cast<const RunResult&>(r), name));
+}
+
+std::size_t column(const RunResult& r, const std::string& cell) {
+  const auto it = std::find(r.cell_names.begin(), r.cell_names.end(), cell);
+  REQUIRE(it != r.cell_names.end());
+  return static_cast<std::size_t>(it - r.cell_names.begin());
+}
+
+std::string scenario_fault(const std::string& text) {
+  try {
+    parse_scenario(text, "s.toml");
+  } catch (const SourceError& e) {
+    return e.what();
+  }
+  return "(no error)";
 }
 
 }  // namespace sharp::harness::fixtures

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "fixtures.hpp"
 #include "harness/scenario.hpp"
 #include "support/error.hpp"
 
@@ -21,14 +22,7 @@ flaps_deg = 40
 )";
 
 // The message of the SourceError a text raises, with its position.
-std::string fault(const std::string& text) {
-  try {
-    parse_scenario(text, "s.toml");
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+std::string fault(const std::string& text) { return fixtures::scenario_fault(text); }
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "avionics-fixed/program.hpp"
+#include "fixtures.hpp"
 #include "common/common_block.hpp"
 #include "harness/cells.hpp"
 #include "harness/compare.hpp"
@@ -37,26 +38,10 @@ IDS06 = -1
 )toml";
 }
 
-std::string fault(const std::string& text) {
-  try {
-    parse_scenario(text, "s.toml");
-  } catch (const SourceError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using fixtures::column;
+using fixtures::config;
 
-ConfigRun& config(RunResult& r, const std::string& name) {
-  const auto it = std::find_if(r.configs.begin(), r.configs.end(), [&](const ConfigRun& c) { return c.name == name; });
-  REQUIRE(it != r.configs.end());
-  return *it;
-}
-
-std::size_t column(const RunResult& r, const std::string& cell) {
-  const auto it = std::find(r.cell_names.begin(), r.cell_names.end(), cell);
-  REQUIRE(it != r.cell_names.end());
-  return static_cast<std::size_t>(it - r.cell_names.begin());
-}
+std::string fault(const std::string& text) { return fixtures::scenario_fault(text); }
 
 void set_cell(ConfigRun& c, const RunResult& r, std::size_t col, std::size_t from, std::size_t to, double value) {
   for (std::size_t k = from; k < std::min(to, c.frames); ++k) c.cells[k * r.cells.size() + col] = value;
