@@ -306,6 +306,7 @@ harness::Program build() {
   p.stored_trajectory = stored_trajectory();
   derive_loop_tolerances(registered(p, "G4DBEG"), p.routine("COMFIL"));
   derive_loop_tolerances(p);  // the 4D laws', from G4DBEG's
+  derive_rmls_loop_tolerances(p);
   return p;
 }
 

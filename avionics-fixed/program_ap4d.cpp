@@ -149,8 +149,56 @@ constexpr std::string_view kCapture =
     "RMLS's intercept test on the float form's deviation, a hair from the fixed one's, passes a frame apart: "
     "the roll mode word changes from 4D (1) to lateral MLS (14) a frame later or earlier (the MLS start: the "
     "float form a frame later, at 86.00 s)";
+constexpr std::string_view kNextSegment =
+    "G4DBEG sequences to the next waypoint (IG4WP) a frame apart: the reference's rate V_g IWPGI steps to the "
+    "next segment's slope there (the TACAN start at 209.30 s: 1333 counts for one frame)";
 constexpr int kTurnEntryFrames = 1;
+constexpr std::string_view kRollFollower =
+    "the rate-limited command steps to IPHCOM count for count: it inherits IPHCOM's closed-loop bound";
+constexpr std::string_view kRollStep =
+    "the step IPHCOM - IZG(3) within the rate limit in each form: at most twice IPHRTL's 10 deg/s (the "
+    "registration's interval) over a frame apart";
+constexpr std::string_view kSpeedReference =
+    "IAS select's reference, filtered and limited toward IASDSP one for one: AP4DSP's closed-loop bound on IASDSP";
+constexpr std::string_view kSpeedStep = "the step between the two references, each within AP4DSP's bound: twice it";
+constexpr double kRollRateLimitDegPerS = 10;  // ROLATT's IPHRTL interval
+constexpr double kFrameS = 0.05;
+constexpr double kReferenceCountsPerKt = 100;
 constexpr double kFastestFps = 250;  // the velocities' interval (AP4DLT's inputs)
+
+}  // namespace
+
+namespace {
+
+harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
+  for (harness::RoutineSpec& r : p.routines)
+    if (r.name == name) return r;
+  throw Error(fmt::format("the 4D loop bounds need {}", name));
+}
+
+void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why) {
+  harness::Tolerance& t = declared(r, cell);
+  t.loop_lsb = lsb, t.loop_why = why;
+}
+
+// What the 4D commands' bounds carry into the laws after them: ROLATT's command follower and step on
+// IPHCOM, TASS's references on IASDSP; RYSAS's surface commands add ROLATT's integral and TASS's
+// throttle command its own, open in lockstep as the integrals are.
+void carry_downstream(harness::Program& p, const harness::Tolerance& bank, const harness::Tolerance& speed) {
+  harness::RoutineSpec& rolatt = registered(p, "ROLATT");
+  set_loop(rolatt, "IPHCMR", in_counts(bank, "IPHCMR"), kRollFollower);
+  set_loop(rolatt, "IDPHCM", std::ceil(2 * kRollRateLimitDegPerS * kFrameS / lsb_of("IDPHCM")), kRollStep);
+  harness::RoutineSpec& tass = registered(p, "TASS");
+  for (std::string_view cell : {"IASPSP", "IVCERR"}) set_loop(tass, cell, in_counts(speed, cell), kSpeedReference);
+  // IASREF = IZC(18) and its step IDZC(18) are counts of the reference at 100 per kt (TASS's registration).
+  const double reference = std::ceil(std::max(speed.lsb, speed.loop_lsb) * lsb_of("IASDSP") * kReferenceCountsPerKt);
+  set_loop(tass, "IASREF", reference, kSpeedReference);
+  set_loop(tass, "IDZC(18)", 2 * reference, kSpeedStep);
+  declared(tass, "IATRC").open_in_lockstep = kOpenInLockstep;
+  declared(registered(p, "TASH"), "IDLTQC").open_in_lockstep = kOpenInLockstep;
+  harness::RoutineSpec& rysas = registered(p, "RYSAS");
+  for (std::string_view cell : {"IDLACS", "IDLRCS"}) declared(rysas, cell).open_in_lockstep = kOpenInLockstep;
+}
 
 }  // namespace
 
@@ -188,8 +236,12 @@ void derive_loop_tolerances(harness::Program& p) {
   roll_mode.transitions = {"IRMODE"}, roll_mode.transition_frames = kTurnEntryFrames, roll_mode.transition_why = kCapture;
   harness::Tolerance& speed = declared(*ap4dsp, "IASDSP");
   speed.loop_lsb = in_counts(tolerance(*g4dbeg, "IG4VC"), "IASDSP"), speed.loop_why = kCommandedSpeedLoop;
+  harness::Tolerance& reference_rate = declared(*ap4dvt, "IBKHDE");
+  reference_rate.transitions = {"IG4WP"}, reference_rate.transition_frames = kTurnEntryFrames;
+  reference_rate.transition_why = kNextSegment;
   harness::Tolerance& path = declared(*ap4dvt, "IBKHE");
   path.loop_lsb = in_counts(tolerance(*g4dbeg, "IG4EH"), "IBKHE"), path.loop_why = kPathErrorLoop;
+  carry_downstream(p, bank, speed);
 }
 
 Area ap4d_area() { return {{ap4dvt(), ap4dlt(), ap4dsp()}, {"AP4DVT", "AP4DLT", "AP4DSP"}, ap4d_block_data()}; }

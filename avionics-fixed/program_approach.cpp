@@ -21,7 +21,8 @@ constexpr Files kApproach{"avionics-float/approach.cpp", "avionics-fixed/approac
 
 // Float against fixed. The h-dot law's integral sums increments rounded to the count where the float
 // one sums exact ones: the vertical laws' random walk, 40 counts for two minutes
-// (program_vertical.cpp), which the command and the references synchronised to it carry.
+// (program_vertical.cpp), which the command and the references synchronised to it carry: all of them
+// open in lockstep, as ITHCOM is (the follower's copies integrate the flyer's residual error).
 constexpr std::string_view kDrift =
     "the h-dot law's integral of rounded increments drifts as a random walk, 3 sqrt(N/12) counts after N frames "
     "(40 for two minutes); the command and the references synchronised to it carry it, plus the P term's "
@@ -60,8 +61,8 @@ harness::RoutineSpec pamls() {
   r.outputs = {cells(cell::IBTAGS), cells(cell::IGSDEV), cells(cell::IGSOFF), cells(cell::IEXFLR)};
   r.state = {cells(cell::ITHCOM, -20, 20),          cells(cell::IGSARM, kDiscrete, 0), cells(cell::IGSCPD, kDiscrete, 0),
              cells(cell::IHDGS, -30, 30),           cells(cell::IGSTHR, -20, 20),      cells(cell::IGSITT, -10, 10)};
-  r.tolerances = {{"ITHCOM", kDriftLsb, kDrift}, {"IGSTHR", kDriftLsb, kDrift}, {"IGSITT", kDriftLsb, kDrift},
-                  {"IGSDEV", 1, kDeviation},     {"IHDGS", 16, kRate}};
+  r.tolerances = {{"IGSDEV", 1, kDeviation}, {"IHDGS", 16, kRate}};
+  for (std::string_view c : {"ITHCOM", "IGSTHR", "IGSITT"}) r.tolerances.push_back({c, kDriftLsb, kDrift, 0, {}, kOpenInLockstep});
   return r;
 }
 
@@ -77,8 +78,8 @@ harness::RoutineSpec flare() {
   r.inputs.insert(r.inputs.end(), more.begin(), more.end());
   r.outputs = {cells(cell::IFLRCM)};
   r.state = {cells(cell::ITHCOM, -20, 20), cells(cell::IFLTHR, -20, 20), cells(cell::IFLINT, -10, 10)};
-  r.tolerances = {{"ITHCOM", kDriftLsb, kDrift}, {"IFLTHR", kDriftLsb, kDrift}, {"IFLINT", kDriftLsb, kDrift},
-                  {"IFLRCM", 1, kFlareRate}};
+  r.tolerances = {{"IFLRCM", 1, kFlareRate}};
+  for (std::string_view c : {"ITHCOM", "IFLTHR", "IFLINT"}) r.tolerances.push_back({c, kDriftLsb, kDrift, 0, {}, kOpenInLockstep});
   return r;
 }
 

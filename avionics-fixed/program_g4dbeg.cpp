@@ -45,6 +45,10 @@ constexpr std::string_view kReferenceSpeed = "the fraction at 2**15 times the sp
 constexpr std::string_view kSpeed =
     "IG4DS's 8 ft times K_s (0.99 counts per ft) and the gain's product truncated: 5.6 counts seen";
 constexpr std::string_view kTime = "IG4DS's error over V_ref and the quotient truncated: 1.49 counts seen";
+constexpr std::string_view kTimeLoop =
+    "one call's, plus the along-track error's closed-loop bound (IG4DS) over the slowest ground speed, the "
+    "registration's 90 ft/s";
+constexpr double kSlowestFps = 90;  // IVGNAV's interval
 constexpr std::string_view kHorizontalLoop =
     "one call's, plus the navigation position's closed-loop bound (COMFIL's IXNAV, IYNAV, the larger)";
 constexpr std::string_view kHeightLoop = "one call's, plus the navigation height's closed-loop bound (COMFIL's IHNAV)";
@@ -114,6 +118,10 @@ void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::Routine
   add_loop(g4dbeg, "IG4EH", in_counts(tolerance(comfil, "IHNAV"), "IG4EH"), kHeightLoop);
   const double along = tolerance(g4dbeg, "IG4DS").loop_lsb;
   add_loop(g4dbeg, "IG4VC", std::ceil(along * static_cast<double>(fx::g4::kSpeedGain.value) / 65536.0), kSpeedLoop);
+  const double along_ft = along * stl::table().covering(cell::IG4DS.number)->lsb();
+  for (std::string_view cell : {"IG4DT", "IG4ETA", "IG4ETL"})
+    add_loop(g4dbeg, cell, std::ceil(along_ft / kSlowestFps / stl::table().covering(*harness::find_cell(stl::table(), cell))->lsb()),
+             kTimeLoop);
 }
 
 }  // namespace sharp::stoland

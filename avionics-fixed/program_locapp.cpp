@@ -3,13 +3,17 @@
 // and the lateral approach's BLOCK DATA.
 #include "avionics-fixed/program_locapp.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <span>
 #include <string_view>
 
 #include "avionics-fixed/locapp.hpp"
+#include "avionics-fixed/program_g4dbeg.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/locapp.hpp"
+#include "common/common_block.hpp"
 
 namespace sharp::stoland {
 namespace {
@@ -134,7 +138,7 @@ harness::RoutineSpec rmls() {
              cells(cell::IDCRAB, kDiscrete, 0),     cells(cell::IPHCOM, -30, 30),      cells(cell::IDZG5, -5, 5),
              cells(cell::IDLRAP, -10, 10),          cells(cell::IAL, -20, 20)};
   r.tolerances = {{"IPHCOM", 134, kAzimuthCommand}, {"IDZG5", 9, kAzimuthIncrement}, {"ILCDEV", 1, kAzimuth},
-                  {"IDLRAP", 1, kRudder}};
+                  {"IDLRAP", 1, kRudder},           {"IZG5", 0, {}, 0, {}, kOpenInLockstep}};
   r.exceptions = latint_exceptions();
   const std::vector<harness::Exception> capture = {
       {Form::floating, Form::fixed, "ILCPFG", "the capture test is a step the truncated fixed reach moves by a few counts",
@@ -165,7 +169,25 @@ std::vector<std::pair<int, double>> locapp_block_data() {
   };
 }
 
+constexpr std::string_view kNavigatedIncrement =
+    "one call's, plus ILCDEV = IYNAV (INAVIN) carrying COMFIL's closed-loop bound on it, times ILATD1 up to "
+    "0.005 deg/ft";
+constexpr double kLargestLatd1DegPerFt = 0.005;  // the registration's ILATD1 interval
+
 }  // namespace
+
+void derive_rmls_loop_tolerances(harness::Program& p) {
+  const common::CommonBlock& block = stl::table();
+  const harness::Tolerance& position = tolerance(p.routine("COMFIL"), "IYNAV");
+  const double deviation_ft = std::max(position.lsb, position.loop_lsb) * block.covering(cell::IYNAV.number)->lsb();
+  for (harness::RoutineSpec& r : p.routines)
+    if (r.name == "RMLS")
+      for (harness::Tolerance& t : r.tolerances)
+        if (t.cell == "IDZG5") {
+          t.loop_lsb = t.lsb + std::ceil(deviation_ft * kLargestLatd1DegPerFt / block.covering(cell::IDZG5.number)->lsb());
+          t.loop_why = kNavigatedIncrement;
+        }
+}
 
 Area locapp_area() { return {{rmls(), loct(), decrab()}, {"RMLS"}, locapp_block_data()}; }
 

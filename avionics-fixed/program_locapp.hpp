@@ -9,4 +9,8 @@ namespace sharp::stoland {
 // Called after HDGSEL, before PITATT: the lateral MLS mode (IRMODE 14), which calls LOCT and DECRAB.
 Area locapp_area();
 
+// RMLS's closed-loop bound on LATINT's increment IDZG5: its deviation ILCDEV is the navigation's IYNAV
+// in the loop, which carries COMFIL's bound. Called once both are registered.
+void derive_rmls_loop_tolerances(harness::Program& p);
+
 }  // namespace sharp::stoland
