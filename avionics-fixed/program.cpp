@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <span>
 #include <string>
@@ -24,6 +25,7 @@
 #include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "common/common_block.hpp"
 #include "avionics-fixed/stored_trajectory.hpp"
 #include "avionics-float/clock.hpp"
 #include "avionics-float/engage.hpp"
@@ -63,6 +65,14 @@ constexpr std::string_view kWashoutDrift =
     "a washout's rounding settles at 0.5 count x its time constant / 50 ms: 50 counts for ITWSHR up to 5 s";
 // The yaw damper's rudder command is IKR times the washout: 50 counts of IWASHR (6.9e-4 deg/s each)
 // times IKR up to 3 are 0.104 deg, 6 counts of IDLRCS, plus the command's own rounding.
+// In the loop the float form reads the yaw rate unrounded where the fixed one reads its count: the
+// washout's low pass passes that half count at its unit gain.
+constexpr std::string_view kWashoutLoop =
+    "one call's 50, plus the yaw rate's rounding at the interface (half a count of IPSDOT) through the low pass";
+double washout_loop_lsb() {
+  const common::CommonBlock& block = cell::table();
+  return 50 + std::ceil(0.5 * block.covering(cell::IPSDOT.number)->lsb() / block.covering(cell::IWASHR.number)->lsb());
+}
 constexpr std::string_view kWashoutCommandDrift =
     "the rudder command inherits the washout's drift times IKR: 50 counts x 3 = 6 counts of IDLRCS, plus rounding";
 // PITATT's rate-limited command IZG(1) steps to ITHCOM count for count once it has caught up with it, so
@@ -207,6 +217,7 @@ harness::RoutineSpec pitatt() {
   r.state = {cells(cell::ITHCOM, -30, 30), cells(cell::ITHCMR, -15, 15), cells(cell::IZTHI, -10, 10)};
   r.tolerances = {{"ITHCMR", 40, kCommandFollowerDrift, 0, {}, kOpenInLockstep},
                   {"IDTHCM", 0, {}, 80, kCommandStepDrift},
+                  {"IDZTHI", 0, {}, 0, {}, kOpenInLockstep},  // the integral's increment, on ITHCOM's open drift
                   {"IZTHI", 40, kIntegralDrift, 0, {}, kOpenInLockstep},
                   {"IDELAP", 40, kIntegralDrift, 0, {}, kOpenInLockstep}};
   return r;
@@ -251,7 +262,7 @@ harness::RoutineSpec rysas() {
               cells(cell::IDLRAP, -10, 10)};
   r.outputs = {cells(cell::IDLACS), cells(cell::IDLRCS)};
   r.state = {cells(cell::IWASHR, -0.5, 0.5)};
-  r.tolerances = {{"IWASHR", 50, kWashoutDrift}, {"IDLRCS", 8, kWashoutCommandDrift}};
+  r.tolerances = {{"IWASHR", 50, kWashoutDrift, washout_loop_lsb(), kWashoutLoop}, {"IDLRCS", 8, kWashoutCommandDrift}};
   return r;
 }
 
