@@ -17,6 +17,8 @@
 #include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "avionics-float/ap4d.hpp"
+#include "avionics-float/block.hpp"
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
@@ -150,6 +152,15 @@ void lands(const std::string& example, Bounds bounds) {
   CHECK(exact == r.cells.size());
 }
 
+// AP4DLT's float form with the cross-track rate's sign reversed, as a slip would write it: the command
+// adds K_ydot IG4EYD where the law subtracts it (the bank limit kept).
+void reversed_rate_ap4dlt(FloatBlock c) {
+  avionics_float::ap4dlt(c);
+  if (at(c, cell::IRMODE) != avionics_fixed::fourd::kFullAuto || at(c, cell::IAPEN) == 0) return;
+  const double rate_term = at(c, cell::IKG4YD) * avionics_float::limited(at(c, cell::IG4EYD), 200.0);
+  at(c, cell::IPHCOM) = avionics_float::limited(at(c, cell::IPHCOM) + 2 * rate_term, at(c, cell::IPHHDL));
+}
+
 }  // namespace
 
 TEST_CASE("full auto from the Example 4 TACAN-region state lands in every form", "[full-auto]") {
@@ -162,4 +173,24 @@ TEST_CASE("full auto from the Example 4 TACAN-region state lands in every form",
 TEST_CASE("full auto from the Example 5 MLS-region state lands on the runway in every form", "[full-auto]") {
   constexpr double kRunwayFt = 2000;
   lands("full-auto-mls.toml", {200, 100, kRunwayFt});  // 149 ft and 56 ft are flown
+}
+
+// The derived closed-loop bounds stay tight enough to catch a slip in a float form: with AP4DLT's rate
+// term reversed the lockstep comparison of the MLS start fails on IPHCOM within seconds of FULL AUTO.
+TEST_CASE("a sign error in the float 4D lateral law fails the lockstep verdict", "[full-auto]") {
+  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-mls.toml");
+  s.mode = CompareMode::lockstep;
+  s.duration_s = 10;
+  harness::Program program = stoland::program();
+  for (RoutineSpec& r : program.routines)
+    if (r.name == "AP4DLT") r.floating = &reversed_rate_ap4dlt;
+  const nlohmann::json good = comparison_document(run(stoland::program(), s));
+  const nlohmann::json bad = comparison_document(run(program, s));
+  const auto fails_on = [](const nlohmann::json& doc, const std::string& cell) {
+    for (const auto& f : doc["verdict"]["failures"])
+      if (f.get<std::string>().rfind(cell + " differs between fixed and float", 0) == 0) return true;
+    return false;
+  };
+  CHECK_FALSE(fails_on(good, "IPHCOM"));
+  CHECK(fails_on(bad, "IPHCOM"));
 }
