@@ -284,12 +284,6 @@ void place(std::vector<std::string_view>& frame, std::vector<harness::RoutineSpe
   }
 }
 
-harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
-  const auto it = std::find_if(p.routines.begin(), p.routines.end(), [&](const auto& r) { return r.name == name; });
-  if (it == p.routines.end()) throw Error(std::string(name) + " is not registered");
-  return *it;
-}
-
 harness::Program build() {
   harness::Program p;
   p.name = "STOLAND";
@@ -369,6 +363,23 @@ harness::RoutineSpec spec(std::string_view name, std::string_view description,
   r.fixed_source = files.fixed_source;
   r.listing = files.listing;
   return r;
+}
+
+harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
+  const auto it = std::find_if(p.routines.begin(), p.routines.end(), [&](const auto& r) { return r.name == name; });
+  if (it == p.routines.end()) throw Error(std::string(name) + " is not registered");
+  return *it;
+}
+
+harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell) {
+  for (harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) return t;
+  return r.tolerances.emplace_back(harness::Tolerance{cell, 0, {}});
+}
+
+void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why) {
+  harness::Tolerance& t = declared(r, cell);
+  t.loop_lsb = lsb, t.loop_why = why;
 }
 
 std::vector<std::pair<int, double>> block_data() {

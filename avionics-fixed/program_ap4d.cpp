@@ -128,12 +128,6 @@ double lsb_of(std::string_view cell) {
   return block.covering(*harness::find_cell(block, cell))->lsb();
 }
 
-harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell) {
-  for (harness::Tolerance& t : r.tolerances)
-    if (t.cell == cell) return t;
-  return r.tolerances.emplace_back(harness::Tolerance{cell, 0, {}});
-}
-
 constexpr std::string_view kCrossRateLoop =
     "one call's, plus COMFIL's closed-loop bound on the velocities it rotates (|dV| <= sqrt 2 times the larger "
     "axis's) and G4DBEG's on the course (V dpsi at the inputs' 250 ft/s)";
@@ -170,17 +164,6 @@ constexpr double kFastestFps = 250;  // the velocities' interval (AP4DLT's input
 
 namespace {
 
-harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
-  for (harness::RoutineSpec& r : p.routines)
-    if (r.name == name) return r;
-  throw Error(fmt::format("the 4D loop bounds need {}", name));
-}
-
-void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why) {
-  harness::Tolerance& t = declared(r, cell);
-  t.loop_lsb = lsb, t.loop_why = why;
-}
-
 // What the 4D commands' bounds carry into the laws after them: ROLATT's command follower and step on
 // IPHCOM, TASS's references on IASDSP; RYSAS's surface commands add ROLATT's integral and TASS's
 // throttle command its own, open in lockstep as the integrals are.
@@ -204,17 +187,9 @@ void carry_downstream(harness::Program& p, const harness::Tolerance& bank, const
 
 void derive_loop_tolerances(harness::Program& p) {
   const harness::RoutineSpec& comfil = p.routine("COMFIL");
-  harness::RoutineSpec* g4dbeg = nullptr;
-  harness::RoutineSpec *ap4dlt = nullptr, *ap4dsp = nullptr, *ap4dvt = nullptr, *apexec = nullptr;
-  for (harness::RoutineSpec& r : p.routines) {
-    if (r.name == "APEXEC") apexec = &r;
-    if (r.name == "G4DBEG") g4dbeg = &r;
-    if (r.name == "AP4DLT") ap4dlt = &r;
-    if (r.name == "AP4DSP") ap4dsp = &r;
-    if (r.name == "AP4DVT") ap4dvt = &r;
-  }
-  if (!g4dbeg || !ap4dlt || !ap4dsp || !ap4dvt || !apexec)
-    throw Error("the 4D loop bounds need G4DBEG, AP4DLT, AP4DSP, AP4DVT and APEXEC");
+  harness::RoutineSpec* g4dbeg = &registered(p, "G4DBEG");
+  harness::RoutineSpec *ap4dlt = &registered(p, "AP4DLT"), *ap4dsp = &registered(p, "AP4DSP");
+  harness::RoutineSpec *ap4dvt = &registered(p, "AP4DVT"), *apexec = &registered(p, "APEXEC");
   const std::vector<std::pair<int, double>> gains = ap4d_block_data();
   harness::Tolerance& rate = declared(*ap4dlt, "IG4EYD");
   const double velocity = std::max(in_counts(tolerance(comfil, "IXDNAV"), "IG4EYD"),

@@ -180,13 +180,10 @@ void derive_rmls_loop_tolerances(harness::Program& p) {
   const common::CommonBlock& block = stl::table();
   const harness::Tolerance& position = tolerance(p.routine("COMFIL"), "IYNAV");
   const double deviation_ft = std::max(position.lsb, position.loop_lsb) * block.covering(cell::IYNAV.number)->lsb();
-  for (harness::RoutineSpec& r : p.routines)
-    if (r.name == "RMLS")
-      for (harness::Tolerance& t : r.tolerances)
-        if (t.cell == "IDZG5") {
-          t.loop_lsb = t.lsb + std::ceil(deviation_ft * kLargestLatd1DegPerFt / block.covering(cell::IDZG5.number)->lsb());
-          t.loop_why = kNavigatedIncrement;
-        }
+  harness::Tolerance& increment = declared(registered(p, "RMLS"), "IDZG5");
+  increment.loop_lsb =
+      increment.lsb + std::ceil(deviation_ft * kLargestLatd1DegPerFt / block.covering(cell::IDZG5.number)->lsb());
+  increment.loop_why = kNavigatedIncrement;
 }
 
 Area locapp_area() { return {{rmls(), loct(), decrab()}, {"RMLS"}, locapp_block_data()}; }

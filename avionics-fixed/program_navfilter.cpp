@@ -219,15 +219,6 @@ double counts(std::string_view cell, double physical) {
   return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
 }
 
-void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why) {
-  for (harness::Tolerance& t : r.tolerances)
-    if (t.cell == cell) {
-      t.loop_lsb = lsb, t.loop_why = why;
-      return;
-    }
-  r.tolerances.push_back({cell, 0, {}, lsb, why});
-}
-
 harness::RoutineSpec& find(std::vector<harness::RoutineSpec>& area, std::string_view name) {
   for (harness::RoutineSpec& r : area)
     if (r.name == name) return r;

@@ -27,6 +27,13 @@ struct Files {
 harness::RoutineSpec spec(std::string_view name, std::string_view description,
                           void (*floating)(harness::FloatBlock), harness::FixedForm fixed, const Files& files);
 
+// A routine of the program by name (sharp::Error when it is not registered), for the closed-loop
+// bounds derived once every routine is; its tolerance for a cell (added, with no bound of its own,
+// when it declares none), and that tolerance's closed-loop bound set.
+harness::RoutineSpec& registered(harness::Program& p, std::string_view name);
+harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell);
+void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why);
+
 // One area of the autopilot (docs/autopilot.md): its routines, the names of those STLEXC calls in
 // the order it calls them, and the BLOCK DATA of its gains (cell number -> value in physical units).
 struct Area {
