@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <span>
 #include <string>
@@ -24,6 +25,7 @@
 #include "avionics-fixed/registration.hpp"
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "common/common_block.hpp"
 #include "avionics-fixed/stored_trajectory.hpp"
 #include "avionics-float/clock.hpp"
 #include "avionics-float/engage.hpp"
@@ -63,6 +65,14 @@ constexpr std::string_view kWashoutDrift =
     "a washout's rounding settles at 0.5 count x its time constant / 50 ms: 50 counts for ITWSHR up to 5 s";
 // The yaw damper's rudder command is IKR times the washout: 50 counts of IWASHR (6.9e-4 deg/s each)
 // times IKR up to 3 are 0.104 deg, 6 counts of IDLRCS, plus the command's own rounding.
+// In the loop the float form reads the yaw rate unrounded where the fixed one reads its count: the
+// washout's low pass passes that half count at its unit gain.
+constexpr std::string_view kWashoutLoop =
+    "one call's 50, plus the yaw rate's rounding at the interface (half a count of IPSDOT) through the low pass";
+double washout_loop_lsb() {
+  const common::CommonBlock& block = cell::table();
+  return 50 + std::ceil(0.5 * block.covering(cell::IPSDOT.number)->lsb() / block.covering(cell::IWASHR.number)->lsb());
+}
 constexpr std::string_view kWashoutCommandDrift =
     "the rudder command inherits the washout's drift times IKR: 50 counts x 3 = 6 counts of IDLRCS, plus rounding";
 // PITATT's rate-limited command IZG(1) steps to ITHCOM count for count once it has caught up with it, so
@@ -207,6 +217,7 @@ harness::RoutineSpec pitatt() {
   r.state = {cells(cell::ITHCOM, -30, 30), cells(cell::ITHCMR, -15, 15), cells(cell::IZTHI, -10, 10)};
   r.tolerances = {{"ITHCMR", 40, kCommandFollowerDrift, 0, {}, kOpenInLockstep},
                   {"IDTHCM", 0, {}, 80, kCommandStepDrift},
+                  {"IDZTHI", 0, {}, 0, {}, kOpenInLockstep},  // the integral's increment, on ITHCOM's open drift
                   {"IZTHI", 40, kIntegralDrift, 0, {}, kOpenInLockstep},
                   {"IDELAP", 40, kIntegralDrift, 0, {}, kOpenInLockstep}};
   return r;
@@ -251,7 +262,7 @@ harness::RoutineSpec rysas() {
               cells(cell::IDLRAP, -10, 10)};
   r.outputs = {cells(cell::IDLACS), cells(cell::IDLRCS)};
   r.state = {cells(cell::IWASHR, -0.5, 0.5)};
-  r.tolerances = {{"IWASHR", 50, kWashoutDrift}, {"IDLRCS", 8, kWashoutCommandDrift}};
+  r.tolerances = {{"IWASHR", 50, kWashoutDrift, washout_loop_lsb(), kWashoutLoop}, {"IDLRCS", 8, kWashoutCommandDrift}};
   return r;
 }
 
@@ -271,12 +282,6 @@ void place(std::vector<std::string_view>& frame, std::vector<harness::RoutineSpe
     frame.insert(after + 1, p.routine.name);
     routines.push_back(std::move(p.routine));
   }
-}
-
-harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
-  const auto it = std::find_if(p.routines.begin(), p.routines.end(), [&](const auto& r) { return r.name == name; });
-  if (it == p.routines.end()) throw Error(std::string(name) + " is not registered");
-  return *it;
 }
 
 harness::Program build() {
@@ -305,6 +310,8 @@ harness::Program build() {
   p.terminate_cell = cell::IDS44.name;
   p.stored_trajectory = stored_trajectory();
   derive_loop_tolerances(registered(p, "G4DBEG"), p.routine("COMFIL"));
+  derive_loop_tolerances(p);  // the 4D laws', from G4DBEG's
+  derive_rmls_loop_tolerances(p);
   return p;
 }
 
@@ -356,6 +363,23 @@ harness::RoutineSpec spec(std::string_view name, std::string_view description,
   r.fixed_source = files.fixed_source;
   r.listing = files.listing;
   return r;
+}
+
+harness::RoutineSpec& registered(harness::Program& p, std::string_view name) {
+  const auto it = std::find_if(p.routines.begin(), p.routines.end(), [&](const auto& r) { return r.name == name; });
+  if (it == p.routines.end()) throw Error(std::string(name) + " is not registered");
+  return *it;
+}
+
+harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell) {
+  for (harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) return t;
+  return r.tolerances.emplace_back(harness::Tolerance{cell, 0, {}});
+}
+
+void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why) {
+  harness::Tolerance& t = declared(r, cell);
+  t.loop_lsb = lsb, t.loop_why = why;
 }
 
 std::vector<std::pair<int, double>> block_data() {

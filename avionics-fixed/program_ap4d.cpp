@@ -2,11 +2,20 @@
 // their cells, the float-against-fixed tolerances and their reasons, and the gains as BLOCK DATA.
 #include "avionics-fixed/program_ap4d.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "avionics-fixed/ap4d.hpp"
+#include "avionics-fixed/program_g4dbeg.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/ap4d.hpp"
+#include "common/common_block.hpp"
+#include "harness/cells.hpp"
+#include "support/error.hpp"
 
 namespace sharp::stoland {
 namespace {
@@ -107,7 +116,108 @@ std::vector<std::pair<int, double>> ap4d_block_data() {
   };
 }
 
+
+double block_value(const std::vector<std::pair<int, double>>& block_data, int cell) {
+  for (const auto& [number, value] : block_data)
+    if (number == cell) return value;
+  throw Error(fmt::format("the 4D BLOCK DATA has no cell {}", cell));
+}
+
+double lsb_of(std::string_view cell) {
+  const common::CommonBlock& block = stl::table();
+  return block.covering(*harness::find_cell(block, cell))->lsb();
+}
+
+constexpr std::string_view kCrossRateLoop =
+    "one call's, plus COMFIL's closed-loop bound on the velocities it rotates (|dV| <= sqrt 2 times the larger "
+    "axis's) and G4DBEG's on the course (V dpsi at the inputs' 250 ft/s)";
+constexpr std::string_view kBankLoop =
+    "one call's, plus G4DBEG's closed-loop bounds on the reference bank and K_y times the cross-track error's, "
+    "and K_ydot times the cross-track rate's";
+constexpr std::string_view kCommandedSpeedLoop = "the speed command IG4VC copied: G4DBEG's closed-loop bound on it";
+constexpr std::string_view kPathErrorLoop = "-IG4EH limited: G4DBEG's closed-loop bound on the height error";
+constexpr std::string_view kTurnEntry =
+    "G4DBEG enters the turn (IG4ARC) or the approach modes capture (IRMODE) a frame apart: the bank reference "
+    "steps by V**2 / g R there, the command with it, for the frame between the two forms' decisions";
+constexpr std::string_view kCapture =
+    "RMLS's intercept test on the float form's deviation, a hair from the fixed one's, passes a frame apart: "
+    "the roll mode word changes from 4D (1) to lateral MLS (14) a frame later or earlier (the MLS start: the "
+    "float form a frame later, at 86.00 s)";
+constexpr std::string_view kNextSegment =
+    "G4DBEG sequences to the next waypoint (IG4WP) a frame apart: the reference's rate V_g IWPGI steps to the "
+    "next segment's slope there (the TACAN start at 209.30 s: 1333 counts for one frame)";
+constexpr int kTurnEntryFrames = 1;
+constexpr std::string_view kRollFollower =
+    "the rate-limited command steps to IPHCOM count for count: it inherits IPHCOM's closed-loop bound";
+constexpr std::string_view kRollStep =
+    "the step IPHCOM - IZG(3) within the rate limit in each form: at most twice IPHRTL's 10 deg/s (the "
+    "registration's interval) over a frame apart";
+constexpr std::string_view kSpeedReference =
+    "IAS select's reference, filtered and limited toward IASDSP one for one: AP4DSP's closed-loop bound on IASDSP";
+constexpr std::string_view kSpeedStep = "the step between the two references, each within AP4DSP's bound: twice it";
+constexpr double kRollRateLimitDegPerS = 10;  // ROLATT's IPHRTL interval
+constexpr double kFrameS = 0.05;
+constexpr double kReferenceCountsPerKt = 100;
+constexpr double kFastestFps = 250;  // the velocities' interval (AP4DLT's inputs)
+
 }  // namespace
+
+namespace {
+
+// What the 4D commands' bounds carry into the laws after them: ROLATT's command follower and step on
+// IPHCOM, TASS's references on IASDSP; RYSAS's surface commands add ROLATT's integral and TASS's
+// throttle command its own, open in lockstep as the integrals are.
+void carry_downstream(harness::Program& p, const harness::Tolerance& bank, const harness::Tolerance& speed) {
+  harness::RoutineSpec& rolatt = registered(p, "ROLATT");
+  set_loop(rolatt, "IPHCMR", in_counts(bank, "IPHCMR"), kRollFollower);
+  set_loop(rolatt, "IDPHCM", std::ceil(2 * kRollRateLimitDegPerS * kFrameS / lsb_of("IDPHCM")), kRollStep);
+  harness::RoutineSpec& tass = registered(p, "TASS");
+  for (std::string_view cell : {"IASPSP", "IVCERR"}) set_loop(tass, cell, in_counts(speed, cell), kSpeedReference);
+  // IASREF = IZC(18) and its step IDZC(18) are counts of the reference at 100 per kt (TASS's registration).
+  const double reference = std::ceil(std::max(speed.lsb, speed.loop_lsb) * lsb_of("IASDSP") * kReferenceCountsPerKt);
+  set_loop(tass, "IASREF", reference, kSpeedReference);
+  set_loop(tass, "IDZC(18)", 2 * reference, kSpeedStep);
+  declared(tass, "IATRC").open_in_lockstep = kOpenInLockstep;
+  declared(registered(p, "TASH"), "IDLTQC").open_in_lockstep = kOpenInLockstep;
+  harness::RoutineSpec& rysas = registered(p, "RYSAS");
+  for (std::string_view cell : {"IDLACS", "IDLRCS"}) declared(rysas, cell).open_in_lockstep = kOpenInLockstep;
+}
+
+}  // namespace
+
+void derive_loop_tolerances(harness::Program& p) {
+  const harness::RoutineSpec& comfil = p.routine("COMFIL");
+  harness::RoutineSpec* g4dbeg = &registered(p, "G4DBEG");
+  harness::RoutineSpec *ap4dlt = &registered(p, "AP4DLT"), *ap4dsp = &registered(p, "AP4DSP");
+  harness::RoutineSpec *ap4dvt = &registered(p, "AP4DVT"), *apexec = &registered(p, "APEXEC");
+  const std::vector<std::pair<int, double>> gains = ap4d_block_data();
+  harness::Tolerance& rate = declared(*ap4dlt, "IG4EYD");
+  const double velocity = std::max(in_counts(tolerance(comfil, "IXDNAV"), "IG4EYD"),
+                                   in_counts(tolerance(comfil, "IYDNAV"), "IG4EYD"));
+  const double course_rad = std::max(tolerance(*g4dbeg, "IG4PSR").lsb, tolerance(*g4dbeg, "IG4PSR").loop_lsb) *
+                            lsb_of("IG4PSR") * std::numbers::pi / 180;
+  rate.loop_lsb = rate.lsb + std::ceil(std::numbers::sqrt2 * velocity) + std::ceil(kFastestFps * course_rad / lsb_of("IG4EYD"));
+  rate.loop_why = kCrossRateLoop;
+  harness::Tolerance& bank = declared(*ap4dlt, "IPHCOM");
+  const double cross_ft = std::max(tolerance(*g4dbeg, "IG4EY").lsb, tolerance(*g4dbeg, "IG4EY").loop_lsb) * lsb_of("IG4EY");
+  bank.loop_lsb = bank.lsb + in_counts(tolerance(*g4dbeg, "IG4PHR"), "IPHCOM") +
+                  std::ceil(block_value(gains, cell::IKG4Y.number) * cross_ft / lsb_of("IPHCOM")) +
+                  std::ceil(block_value(gains, cell::IKG4YD.number) * rate.loop_lsb * lsb_of("IG4EYD") / lsb_of("IPHCOM"));
+  bank.loop_why = kBankLoop;
+  bank.transitions = {"IG4ARC", "IRMODE"}, bank.transition_frames = kTurnEntryFrames, bank.transition_why = kTurnEntry;
+  harness::Tolerance& reference = declared(*g4dbeg, "IG4PHR");
+  reference.transitions = {"IG4ARC"}, reference.transition_frames = kTurnEntryFrames, reference.transition_why = kTurnEntry;
+  harness::Tolerance& roll_mode = declared(*apexec, "IRMODE");
+  roll_mode.transitions = {"IRMODE"}, roll_mode.transition_frames = kTurnEntryFrames, roll_mode.transition_why = kCapture;
+  harness::Tolerance& speed = declared(*ap4dsp, "IASDSP");
+  speed.loop_lsb = in_counts(tolerance(*g4dbeg, "IG4VC"), "IASDSP"), speed.loop_why = kCommandedSpeedLoop;
+  harness::Tolerance& reference_rate = declared(*ap4dvt, "IBKHDE");
+  reference_rate.transitions = {"IG4WP"}, reference_rate.transition_frames = kTurnEntryFrames;
+  reference_rate.transition_why = kNextSegment;
+  harness::Tolerance& path = declared(*ap4dvt, "IBKHE");
+  path.loop_lsb = in_counts(tolerance(*g4dbeg, "IG4EH"), "IBKHE"), path.loop_why = kPathErrorLoop;
+  carry_downstream(p, bank, speed);
+}
 
 Area ap4d_area() { return {{ap4dvt(), ap4dlt(), ap4dsp()}, {"AP4DVT", "AP4DLT", "AP4DSP"}, ap4d_block_data()}; }
 

@@ -45,23 +45,14 @@ constexpr std::string_view kReferenceSpeed = "the fraction at 2**15 times the sp
 constexpr std::string_view kSpeed =
     "IG4DS's 8 ft times K_s (0.99 counts per ft) and the gain's product truncated: 5.6 counts seen";
 constexpr std::string_view kTime = "IG4DS's error over V_ref and the quotient truncated: 1.49 counts seen";
+constexpr std::string_view kTimeLoop =
+    "one call's, plus the along-track error's closed-loop bound (IG4DS) over the slowest ground speed, the "
+    "registration's 90 ft/s";
+constexpr double kSlowestFps = 90;  // IVGNAV's interval
 constexpr std::string_view kHorizontalLoop =
     "one call's, plus the navigation position's closed-loop bound (COMFIL's IXNAV, IYNAV, the larger)";
 constexpr std::string_view kHeightLoop = "one call's, plus the navigation height's closed-loop bound (COMFIL's IHNAV)";
 constexpr std::string_view kSpeedLoop = "one call's, plus the along-track error's closed-loop bound (IG4DS) times K_s";
-
-const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_view cell) {
-  for (const harness::Tolerance& t : r.tolerances)
-    if (t.cell == cell) return t;
-  throw Error(fmt::format("{} declares no tolerance for {}", r.name, cell));
-}
-
-// A loop bound of `from` in physical units, as counts of `cell`.
-double in_counts(const harness::Tolerance& from, std::string_view cell) {
-  const common::CommonBlock& block = stl::table();
-  const double physical = from.loop_lsb * block.covering(*harness::find_cell(block, from.cell))->lsb();
-  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
-}
 
 void add_loop(harness::RoutineSpec& r, std::string_view cell, double carried, std::string_view why) {
   for (harness::Tolerance& t : r.tolerances)
@@ -72,6 +63,18 @@ void add_loop(harness::RoutineSpec& r, std::string_view cell, double carried, st
 }
 
 }  // namespace
+
+const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_view cell) {
+  for (const harness::Tolerance& t : r.tolerances)
+    if (t.cell == cell) return t;
+  throw Error(fmt::format("{} declares no tolerance for {}", r.name, cell));
+}
+
+double in_counts(const harness::Tolerance& from, std::string_view cell) {
+  const common::CommonBlock& block = stl::table();
+  const double physical = std::max(from.lsb, from.loop_lsb) * block.covering(*harness::find_cell(block, from.cell))->lsb();
+  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
+}
 
 harness::RoutineSpec g4dbeg_routine() {
   harness::RoutineSpec r = spec("G4DBEG",
@@ -115,6 +118,10 @@ void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::Routine
   add_loop(g4dbeg, "IG4EH", in_counts(tolerance(comfil, "IHNAV"), "IG4EH"), kHeightLoop);
   const double along = tolerance(g4dbeg, "IG4DS").loop_lsb;
   add_loop(g4dbeg, "IG4VC", std::ceil(along * static_cast<double>(fx::g4::kSpeedGain.value) / 65536.0), kSpeedLoop);
+  const double along_ft = along * stl::table().covering(cell::IG4DS.number)->lsb();
+  for (std::string_view cell : {"IG4DT", "IG4ETA", "IG4ETL"})
+    add_loop(g4dbeg, cell, std::ceil(along_ft / kSlowestFps / stl::table().covering(*harness::find_cell(stl::table(), cell))->lsb()),
+             kTimeLoop);
 }
 
 }  // namespace sharp::stoland

@@ -3,7 +3,8 @@
 // from its Example 5 state in the MLS region, FULL AUTO pressed in the thirtieth cycle after the MLS
 // button in the tenth, to touchdown in all three forms: the 4D modes engage on every axis and fly
 // without a stall, the guidance follows the trajectory, the glide slope and the lateral MLS mode take
-// over on the final, the flare lands below 5 ft/s, and the fixed form and the listing fly to the bit.
+// over on the final, the flare lands below 5 ft/s, the fixed form and the listing fly to the bit, and
+// the verdict's touchdowns agree within the examples' [tolerance] touchdown.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -16,6 +17,9 @@
 #include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "avionics-float/ap4d.hpp"
+#include "avionics-float/block.hpp"
+#include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
 
@@ -126,9 +130,35 @@ void lands(const std::string& example, Bounds bounds) {
     CHECK(c.touchdown.sink_rate_fps > -1);
     CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);
   }
-  const ConfigRun& floating = config(r, "float");
-  CHECK(std::abs(floating.touchdown.x_ft - fixed.touchdown.x_ft) < 75);
-  CHECK(std::abs(floating.touchdown.time_s - fixed.touchdown.time_s) < 1);
+  // The verdict's touchdowns: every pair within the example's [tolerance] touchdown (the float form's
+  // against the others', derived in the example), fixed and 1819A exactly; and in mode both the lockstep
+  // cells of fixed and 1819A to the bit.
+  REQUIRE(s.mode == CompareMode::both);
+  const nlohmann::json doc = comparison_document(r);
+  REQUIRE(doc["touchdown_divergence"].size() == 3);
+  for (const auto& t : doc["touchdown_divergence"]) {
+    INFO(t.dump());
+    CHECK(t["judged"] == true);
+    CHECK(t["pass"] == true);
+  }
+  std::size_t exact = 0;
+  for (const auto& d : doc["divergence"])
+    if ((d["a"] == "fixed" && d["b"] == "1819") || (d["a"] == "1819" && d["b"] == "fixed")) {
+      INFO(d["name"]);
+      CHECK(d["max_abs"] == 0.0);
+      CHECK(d["pass"] == true);
+      ++exact;
+    }
+  CHECK(exact == r.cells.size());
+}
+
+// AP4DLT's float form with the cross-track rate's sign reversed, as a slip would write it: the command
+// adds K_ydot IG4EYD where the law subtracts it (the bank limit kept).
+void reversed_rate_ap4dlt(FloatBlock c) {
+  avionics_float::ap4dlt(c);
+  if (at(c, cell::IRMODE) != avionics_fixed::fourd::kFullAuto || at(c, cell::IAPEN) == 0) return;
+  const double rate_term = at(c, cell::IKG4YD) * avionics_float::limited(at(c, cell::IG4EYD), 200.0);
+  at(c, cell::IPHCOM) = avionics_float::limited(at(c, cell::IPHCOM) + 2 * rate_term, at(c, cell::IPHHDL));
 }
 
 }  // namespace
@@ -143,4 +173,24 @@ TEST_CASE("full auto from the Example 4 TACAN-region state lands in every form",
 TEST_CASE("full auto from the Example 5 MLS-region state lands on the runway in every form", "[full-auto]") {
   constexpr double kRunwayFt = 2000;
   lands("full-auto-mls.toml", {200, 100, kRunwayFt});  // 149 ft and 56 ft are flown
+}
+
+// The derived closed-loop bounds stay tight enough to catch a slip in a float form: with AP4DLT's rate
+// term reversed the lockstep comparison of the MLS start fails on IPHCOM within seconds of FULL AUTO.
+TEST_CASE("a sign error in the float 4D lateral law fails the lockstep verdict", "[full-auto]") {
+  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-mls.toml");
+  s.mode = CompareMode::lockstep;
+  s.duration_s = 10;
+  harness::Program program = stoland::program();
+  for (RoutineSpec& r : program.routines)
+    if (r.name == "AP4DLT") r.floating = &reversed_rate_ap4dlt;
+  const nlohmann::json good = comparison_document(run(stoland::program(), s));
+  const nlohmann::json bad = comparison_document(run(program, s));
+  const auto fails_on = [](const nlohmann::json& doc, const std::string& cell) {
+    for (const auto& f : doc["verdict"]["failures"])
+      if (f.get<std::string>().rfind(cell + " differs between fixed and float", 0) == 0) return true;
+    return false;
+  };
+  CHECK_FALSE(fails_on(good, "IPHCOM"));
+  CHECK(fails_on(bad, "IPHCOM"));
 }
