@@ -1,6 +1,7 @@
 // The scenario format: what it reads, and that every fault names file:line:column.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,27 @@ TEST_CASE("a minimal scenario takes the defaults", "[scenario]") {
   CHECK(s.configs[2].name == "1819");
   CHECK(s.interface.delay_in_frames == 0);
   CHECK_FALSE(s.environment.turbulence);
+}
+
+TEST_CASE("a seed is any unsigned 64-bit value, a string of its digits beyond TOML's integers", "[scenario]") {
+  const auto seed_of = [](const std::string& line) { return parse_scenario(line + kMinimal, "s.toml").seed; };
+  CHECK(seed_of("seed = 0\n") == 0);
+  CHECK(seed_of("seed = 9223372036854775807\n") == 9223372036854775807ULL);
+  CHECK(seed_of("seed = \"10451816080999400808\"\n") == 10451816080999400808ULL);
+  CHECK(seed_of("seed = \"18446744073709551615\"\n") == 18446744073709551615ULL);
+  for (const char* bad : {"seed = -1\n", "seed = \"18446744073709551616\"\n", "seed = \"+5\"\n", "seed = \"\"\n",
+                          "seed = \"12ab\"\n", "seed = \" 12\"\n", "seed = 1.5\n"}) {
+    INFO(bad);
+    CHECK(fault(std::string(bad) + kMinimal).find("s.toml:1:8: 'seed' must be an integer from 0 to 18446744073709551615") !=
+          std::string::npos);
+  }
+  // Written back the way it reads: an integer up to 2^63 - 1, the digits as a string above.
+  for (const std::uint64_t seed : {std::uint64_t{1975}, std::uint64_t{9223372036854775807ULL},
+                                   std::uint64_t{9223372036854775808ULL}, std::uint64_t{18446744073709551615ULL}}) {
+    Scenario s = parse_scenario(kMinimal, "s.toml");
+    s.seed = seed;
+    CHECK(parse_scenario(write_scenario(s), "s.toml").seed == seed);
+  }
 }
 
 TEST_CASE("a full scenario is read as written", "[scenario]") {

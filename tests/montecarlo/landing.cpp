@@ -1,11 +1,16 @@
 // The landing campaign example (examples/montecarlo/full-auto-landing.toml): Example 5's full-auto
 // MLS flight over the turbulence's seeds, paired in the fixed and 1819A forms, flown for a few runs.
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "avionics-fixed/program.hpp"
+#include "harness/run.hpp"
+#include "harness/scenario.hpp"
 #include "montecarlo/campaign.hpp"
 #include "montecarlo/results.hpp"
 #include "tests/support/sharp_process.hpp"
@@ -65,4 +70,28 @@ TEST_CASE("the full-auto landing campaign: the forms land alike, with finite tou
   const mc::Streaming nose = scalar_cell(s, "fixed", "nose_first").exact();
   CHECK(nose.min() >= 0);
   CHECK(nose.max() <= 1);
+}
+
+TEST_CASE("a campaign run's own scenario flies the run, its seed beyond TOML's integers written as digits",
+          "[montecarlo][touchdown][example]") {
+  const mc::Campaign c = mc::load_campaign(sharp::test::source_path("examples/montecarlo/full-auto-landing.toml"),
+                                           sharp::stoland::program());
+  constexpr std::uint64_t kRun = 9;  // its seed is above 2^63 - 1 (docs/montecarlo.md's outlier)
+  const sharp::harness::Scenario own = mc::run_scenario(c, kRun);
+  REQUIRE(own.seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()));
+  const std::string text = sharp::harness::write_scenario(own);
+  CHECK(text.find(fmt::format("seed = \"{}\"", own.seed)) != std::string::npos);
+  const sharp::harness::Scenario read = sharp::harness::parse_scenario(text, "run-9.toml");
+  CHECK(read.seed == own.seed);
+
+  const mc::RunRecord record = mc::fly(c, kRun);
+  const sharp::harness::RunResult flown = sharp::harness::run(sharp::stoland::program(), read);
+  const mc::Layout layout(c);
+  REQUIRE(flown.configs.size() == layout.configs);
+  for (std::size_t k = 0; k < layout.configs; ++k) {
+    INFO(flown.configs[k].name);
+    REQUIRE(flown.configs[k].touchdown.occurred);
+    CHECK(flown.configs[k].touchdown.x_ft == record.values[layout.scalar(k, mc::kTouchdownX)]);
+    CHECK(flown.configs[k].touchdown.sink_rate_fps == record.values[layout.scalar(k, mc::kSinkRate)]);
+  }
 }

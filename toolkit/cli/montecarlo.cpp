@@ -36,6 +36,7 @@ struct Outputs {
 struct MonteCarloOptions {
   std::string scenario;
   std::optional<std::uint64_t> runs, seed, replay;
+  std::string write_scenario;  // with --replay: the run's scenario, to fly with sharp compare or run
   unsigned threads = 0;
   std::string db, shard;
   bool resume = false, quiet = false;
@@ -84,19 +85,22 @@ mc::Shard parse_shard(const std::string& text) {
   return s;
 }
 
+void write(const std::string& file, const std::string& text) {
+  std::ofstream out(file, std::ios::binary);
+  if (!(out << text)) throw Error("cannot write " + file);
+}
+
 void write_outputs(const Outputs& o, const mc::Campaign& c, const mc::Statistics& s) {
-  const auto write = [](const std::string& file, const std::string& text) {
-    std::ofstream out(file, std::ios::binary);
-    if (!(out << text)) throw Error("cannot write " + file);
-  };
   if (!o.csv.empty()) write(o.csv, mc::statistics_csv(s));
   if (!o.json.empty()) write(o.json, mc::statistics_json(c, s).dump(1) + "\n");
   if (!o.html.empty()) write(o.html, mc::statistics_html(c, s));
 }
 
-// The run alone: its seed, draws and values, exactly as the campaign flew it.
-void replay(const mc::Campaign& c, std::uint64_t run) {
+// The run alone: its seed, draws and values, exactly as the campaign flew it; and its scenario, to
+// look into with sharp compare or sharp run.
+void replay(const mc::Campaign& c, std::uint64_t run, const std::string& scenario_file) {
   if (run >= c.spec.runs) throw Error(fmt::format("--replay {}: the campaign has runs 0..{}", run, c.spec.runs - 1));
+  if (!scenario_file.empty()) write(scenario_file, harness::write_scenario(mc::run_scenario(c, run)));
   const mc::RunRecord r = mc::fly(c, run);
   std::cout << fmt::format("run {} of {}, seed {}\n", run, c.spec.runs, r.seed);
   for (std::size_t i = 0; i < r.drawn.size(); ++i)
@@ -139,7 +143,7 @@ void run_montecarlo(const MonteCarloOptions& o, const mc::mpi::Job& job) {
   mc::Campaign c = load_campaign(o.scenario, job.rank() == 0);
   if (o.runs) c.spec.runs = *o.runs;
   if (o.seed) c.spec.seed = *o.seed;
-  if (o.replay) return job.rank() == 0 ? replay(c, *o.replay) : void();
+  if (o.replay) return job.rank() == 0 ? replay(c, *o.replay, o.write_scenario) : void();
   if (job.distributed() && !o.shard.empty()) throw Error("--shard and mpirun are two ways of splitting a campaign: give one");
   mc::CampaignOptions options;
   options.threads = o.threads;
@@ -194,7 +198,10 @@ void add_montecarlo_commands(CLI::App& app) {
   cmd->add_option("--runs", o->runs, "number of runs (default: the file's)")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->threads, "worker threads (default: every core); the results do not depend on it");
   cmd->add_option("--seed", o->seed, "campaign seed (default: the file's)");
-  cmd->add_option("--replay", o->replay, "fly run RUN alone and print it");
+  auto* replay = cmd->add_option("--replay", o->replay, "fly run RUN alone and print it");
+  cmd->add_option("--write-scenario", o->write_scenario,
+                  "with --replay: write the run's own scenario (its seed and draws) to this file")
+      ->needs(replay);
   cmd->add_option("--db", o->db, "campaign database (SQLite): every finished run and the running statistics");
   cmd->add_flag("--resume", o->resume, "continue the campaign of --db, flying only the runs it lacks");
   cmd->add_option("--shard", o->shard, "fly shard i of N (i/N) of the runs; sharp merge joins the shards");

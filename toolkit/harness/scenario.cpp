@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -66,6 +67,21 @@ class Reader {
     if (!v) fail(*n, fmt::format("'{}' must be an integer", key));
     if (*v < low) fail(*n, fmt::format("'{}' must be at least {}", key, low));
     out = *v;
+  }
+  // A seed is any unsigned 64-bit value. TOML's integers stop at 2^63 - 1, so a larger one (half of a
+  // Monte Carlo campaign's run seeds) is written as a string of its digits.
+  std::uint64_t seed(const toml::node& n) const {
+    constexpr std::string_view kRange = "'seed' must be an integer from 0 to 18446744073709551615 (a string of its digits above 2^63 - 1)";
+    if (const auto v = n.value_exact<std::int64_t>()) {
+      if (*v < 0) fail(n, std::string(kRange));
+      return static_cast<std::uint64_t>(*v);
+    }
+    const auto text = n.value_exact<std::string>();
+    std::uint64_t value = 0;
+    if (!text || text->empty() || text->front() == '+' ||
+        std::from_chars(text->data(), text->data() + text->size(), value) != std::from_chars_result{text->data() + text->size(), std::errc{}})
+      fail(n, std::string(kRange));
+    return value;
   }
   std::optional<std::string> string(const toml::table& t, std::string_view key) const {
     const toml::node* n = t.get(key);
@@ -459,11 +475,10 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   s.description = r.string(doc, "description").value_or("");
   r.number(doc, "duration_s", s.duration_s);
   if (!(s.duration_s >= 0)) r.fail(*doc.get("duration_s"), "duration_s must be positive, or 0 for a run that only trims");
-  std::int64_t ic = s.ic_frames, seed = static_cast<std::int64_t>(s.seed);
+  std::int64_t ic = s.ic_frames;
   r.integer(doc, "ic_frames", 0, ic);
-  r.integer(doc, "seed", 0, seed);
   s.ic_frames = static_cast<int>(ic);
-  s.seed = static_cast<std::uint64_t>(seed);
+  if (const toml::node* n = doc.get("seed")) s.seed = r.seed(*n);
   if (const auto m = r.string(doc, "mode")) {
     if (*m == "independent") s.mode = CompareMode::independent;
     else if (*m == "lockstep") s.mode = CompareMode::lockstep;
@@ -612,11 +627,22 @@ void append_waypoint_cells(const std::vector<Waypoint>& waypoints, std::optional
   }
 }
 
+namespace {
+
+// The seed as the reader takes it: an integer up to 2^63 - 1, a string of its digits above.
+std::string seed_text(std::uint64_t seed) {
+  return seed > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) ? fmt::format("\"{}\"", seed)
+                                                                                      : std::to_string(seed);
+}
+
+}  // namespace
+
 std::string write_scenario(const Scenario& s) {
   std::string out = fmt::format("name = {}\n", toml_string(s.name));
   if (!s.description.empty()) out += fmt::format("description = {}\n", toml_string(s.description));
   out += fmt::format("duration_s = {}\nic_frames = {}\nseed = {}\nmode = {}\ntracing = {}\n", number_text(s.duration_s),
-                     s.ic_frames, s.seed, toml_string(mode_name(s.mode)), toml_string(s.tracing == Tracing::off ? "off" : "record"));
+                     s.ic_frames, seed_text(s.seed), toml_string(mode_name(s.mode)),
+                     toml_string(s.tracing == Tracing::off ? "off" : "record"));
   if (!s.flying.empty()) out += fmt::format("flying = {}\n", toml_string(s.flying));
   write_trim(out, s.trim);
   if (!s.trim_in_wind) out += "in_wind = false\n";

@@ -168,14 +168,30 @@ Layout::Layout(const Campaign& c)
       points(c.spec.points.size()),
       transitions(c.spec.transitions.size()) {}
 
+namespace {
+
+std::uint64_t run_seed(const Campaign& c, std::uint64_t run) { return random::derive(random::Seed{c.spec.seed}, run).value; }
+
+harness::Scenario scenario_of(const Campaign& c, std::uint64_t seed, const std::vector<double>& drawn) {
+  harness::Scenario s = c.scenario;
+  s.seed = seed;
+  apply(c.spec, drawn, *c.program, s);
+  return s;
+}
+
+}  // namespace
+
+harness::Scenario run_scenario(const Campaign& c, std::uint64_t run) {
+  const std::uint64_t seed = run_seed(c, run);
+  return scenario_of(c, seed, draw(c.spec, random::Seed{seed}));
+}
+
 RunRecord fly(const Campaign& c, std::uint64_t run) {
   RunRecord r;
   r.run = run;
-  r.seed = random::derive(random::Seed{c.spec.seed}, run).value;
+  r.seed = run_seed(c, run);
   r.drawn = draw(c.spec, random::Seed{r.seed});
-  harness::Scenario s = c.scenario;
-  s.seed = r.seed;
-  apply(c.spec, r.drawn, *c.program, s);
+  const harness::Scenario s = scenario_of(c, r.seed, r.drawn);
   try {
     r.values = measure(c, s, r.stop);
   } catch (const Error& e) {

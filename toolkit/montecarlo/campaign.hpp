@@ -35,6 +35,10 @@ Campaign parse_campaign(std::string text, const std::filesystem::path& file, con
 Campaign make_campaign(std::string text, const std::filesystem::path& file, harness::Scenario scenario,
                        const harness::Program& program);
 
+// Run `run`'s scenario: the campaign's with the run's seed and its drawn dispersions applied, the
+// one a `sharp compare` of the run flies (sharp montecarlo --replay RUN --write-scenario FILE).
+harness::Scenario run_scenario(const Campaign& c, std::uint64_t run);
+
 // One run's values: per configuration, each variable at each point (NaN where the run ended before
 // it), then the per-run scalars of kRunScalars (the worst frame time is NaN unless an 1819A form ran;
 // the touchdown's NaN when the run ended in the air), then the time of each of the spec's
