@@ -9,6 +9,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include "harness/scenario.hpp"
 #include "montecarlo/database.hpp"
 #include "tests/support/sharp_process.hpp"
 
@@ -79,6 +80,15 @@ TEST_CASE("sharp montecarlo --replay flies one run alone, and a bad campaign fai
   CHECK_THAT(replay.out, Catch::Contains(fmt::format("run 5 of {}, seed ", kRuns)));
   CHECK_THAT(replay.out, Catch::Contains("trim.height_ft = "));
   CHECK(dir.sharp(campaign(fmt::format("--replay {}", kRuns))).exit_code == 1);
+
+  // The run's own scenario: its seed (the one printed) and its draws, for sharp compare or run.
+  const std::string own = dir.path("run5.toml").string();
+  const auto written = dir.sharp(campaign(fmt::format("--replay 5 --write-scenario '{}'", own)));
+  REQUIRE(written.exit_code == 0);
+  CHECK(written.out == replay.out);
+  const sharp::harness::Scenario s = sharp::harness::load_scenario(own);
+  CHECK_THAT(replay.out, Catch::Contains(fmt::format("run 5 of {}, seed {}\n", kRuns, s.seed)));
+  CHECK(dir.sharp(campaign(fmt::format("--write-scenario '{}'", own))).exit_code != 0);  // only with --replay
 
   std::string text = sharp::test::read_file(kExample);
   text.replace(text.find("\"airspeed_rate\"]"), 16, "\"sink_rate\"]");
