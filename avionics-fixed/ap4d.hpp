@@ -66,13 +66,21 @@ bool ready(fixed::CellBlock stl) {
 }
 
 // The glide slope takes over from 4D on the last segment (IG4WP = INWP) with a valid elevation
-// within PAMLS's capture band (last frame's BETAGS): PAMLS captures in its first engaged frame.
+// within PAMLS's capture band (last frame's BETAGS): PAMLS captures in its first engaged frame. Below
+// IG4GSH it takes over outside the band too, captured (the track law's limited deviation is the
+// capture), before PAMLS's below-600-ft check would refuse it: armed, it would hold a sink that may
+// never meet the beam.
+template <fixed::policy P>
+bool below_handover(fixed::CellBlock stl) {
+  return fixed::bind<P>(stl::IHCG, stl).read() < fixed::bind<P>(stl::IG4GSH, stl).read();
+}
+
 template <fixed::policy P>
 bool glideslope_ready(fixed::CellBlock stl) {
   using namespace fixed::literals;
+  const bool in_band = !(abs(fixed::bind<P>(stl::IBTAGS, stl).read()) > fixed::bind<P>(stl::IGSCBD, stl).read());
   return fixed::bind<P>(stl::IG4WP, stl) == fixed::bind<P>(stl::INWP, stl).read() &&
-         fixed::bind<P>(stl::IDS14, stl) != 0_c &&
-         !(abs(fixed::bind<P>(stl::IBTAGS, stl).read()) > fixed::bind<P>(stl::IGSCBD, stl).read());
+         fixed::bind<P>(stl::IDS14, stl) != 0_c && (in_band || below_handover<P>(stl));
 }
 
 // MODEIL: a press of FULL AUTO, ID(2), arms mode 1 on the three axes and is taken. Read first, so a
@@ -120,6 +128,10 @@ void pitch_engage(fixed::CellBlock stl) {
   } else if (IG4GSA != 0_c && glideslope_ready<P>(stl)) {
     IPMODE = Number::template from_counts<Glideslope>();  // 4D TO THE GLIDE SLOPE
     IG4GSA = 0_c;
+    if (below_handover<P>(stl)) {
+      auto IGSCPD = fixed::bind<P>(cell::IGSCPD, stl);  // BELOW G4GSH IT STARTS CAPTURED
+      IGSCPD = set_discrete<fixed::value_t<decltype(IGSCPD)>>();
+    }
   }
 }
 

@@ -113,6 +113,7 @@ std::vector<std::pair<int, double>> ap4d_block_data() {
       {cell::IKG4H.number, 0.2},                                          // 1/s
       {cell::IG4GLM.number, 3.0},                                         // deg
       {cell::IKBPH.number, 0.2},                                          // of the law's P: docs/ap4d.md
+      {cell::IG4GSH.number, 700.0},                                       // ft: above IGSMNH's 600
   };
 }
 

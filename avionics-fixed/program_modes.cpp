@@ -41,17 +41,19 @@ harness::RoutineSpec apexec() {
   r.inputs = {cells(cell::IONSTB, kOn, kStandby), cells(cell::IAPEN, kDiscrete, 0), cells(cell::IDS08, kDiscrete, 0),
               cells(cell::IEXFLR, kDiscrete, 0), cells(cell::IGSOFF, kDiscrete, 0)};
   // Full auto's gate and the glide slope behind it (docs/ap4d.md): the guidance valid about half the
-  // time, the last segment about a third, BETAGS on both sides of the capture band.
+  // time, the last segment about a third, BETAGS on both sides of the capture band, the height on
+  // both sides of the handover's IG4GSH.
   const std::vector<harness::CellRange> fourd = {
       cells(cell::IWPVAL, kDiscrete, 0), cells(cell::IWPERR, 0, 1),  cells(cell::IG4WP, 0, 2),
       cells(cell::INWP, 1, 2),           cells(cell::IDRFLG, kDiscrete, 0), cells(cell::IDS14, kDiscrete, 0),
-      cells(cell::IBTAGS, -0.5, 0.5),    cells(cell::IGSCBD, 0, 0.3)};
+      cells(cell::IBTAGS, -0.5, 0.5),    cells(cell::IGSCBD, 0, 0.3),
+      cells(cell::IHCG, 400, 1000),      cells(cell::IG4GSH, 0, 1000)};
   r.inputs.insert(r.inputs.end(), fourd.begin(), fourd.end());
   r.state = {cells(cell::IPMODE, 0, kHighestMode), cells(cell::IRMODE, 0, kHighestMode),
              cells(cell::IATENG, 0, kHighestMode), cells(cell::IGAARM, kDiscrete, 0),
              cells(cell::IPARM, 0, kHighestMode),  cells(cell::IRARM, 0, kHighestMode),
              cells(cell::IATARM, 0, kHighestMode), cells(cell::IALCAP, kDiscrete, 0),
-             cells(cell::IG4GSA, kDiscrete, 0)};
+             cells(cell::IG4GSA, kDiscrete, 0),  cells(cell::IGSCPD, kDiscrete, 0)};
   // The lateral MLS mode's arm and capture (docs/approach.md, "Lateral approach").
   r.state.push_back(cells(cell::ILCARM, kDiscrete, 0));
   r.state.push_back(cells(cell::ILCPFG, kDiscrete, 0));

@@ -32,10 +32,13 @@ bool ready(FloatBlock c) {
   return at(c, cell::IWPVAL) != 0 && at(c, cell::IWPERR) == 0 && at(c, cell::IG4WP) != 0 && at(c, cell::IDRFLG) == 0;
 }
 
-// The glide slope can take over from 4D: the last segment, a valid elevation within the band.
+bool below_handover(FloatBlock c) { return at(c, cell::IHCG) < at(c, cell::IG4GSH); }
+
+// The glide slope can take over from 4D: the last segment, a valid elevation within the band, or
+// outside it below IG4GSH, captured, before PAMLS's below-600-ft check would refuse it (docs/ap4d.md).
 bool glideslope_ready(FloatBlock c) {
   return at(c, cell::IG4WP) == at(c, cell::INWP) && at(c, cell::IDS14) != 0 &&
-         std::abs(at(c, cell::IBTAGS)) <= at(c, cell::IGSCBD);
+         (std::abs(at(c, cell::IBTAGS)) <= at(c, cell::IGSCBD) || below_handover(c));
 }
 
 }  // namespace
@@ -141,6 +144,7 @@ void pitch_engage(FloatBlock c, double glideslope) {
   } else if (behind != 0 && glideslope_ready(c)) {
     mode = glideslope;
     behind = 0;
+    if (below_handover(c)) at(c, cell::IGSCPD) = kSet;
   }
 }
 

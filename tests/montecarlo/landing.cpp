@@ -95,3 +95,23 @@ TEST_CASE("a campaign run's own scenario flies the run, its seed beyond TOML's i
     CHECK(flown.configs[k].touchdown.sink_rate_fps == record.values[layout.scalar(k, mc::kSinkRate)]);
   }
 }
+
+TEST_CASE("campaign run 9: below IG4GSH the glide slope takes over from 4D outside its band, and lands",
+          "[montecarlo][touchdown][example]") {
+  // 4D keeps this run 0.25..0.56 deg above the beam down the final: waiting for the 0.15 deg band
+  // alone, the glide slope engaged below 600 ft, PAMLS's check refused it and the aircraft flew on
+  // level past the runway (docs/ap4d.md, Limitations).
+  const mc::Campaign c = mc::load_campaign(sharp::test::source_path("examples/montecarlo/full-auto-landing.toml"),
+                                           sharp::stoland::program());
+  sharp::harness::Scenario run9 = mc::run_scenario(c, 9);
+  run9.configs = {sharp::harness::Configuration::uniform(sharp::harness::Form::fixed)};
+  const sharp::harness::RunResult handed_over = sharp::harness::run(sharp::stoland::program(), run9);
+  REQUIRE(handed_over.configs.front().touchdown.occurred);
+  CHECK(handed_over.configs.front().touchdown.x_ft > 0);
+  CHECK(handed_over.configs.front().touchdown.x_ft < 600);  // the touchdown zone
+
+  run9.cells.push_back({"IG4GSH", 0, {}});  // wait for the band, as before IG4GSH
+  const sharp::harness::RunResult waited = sharp::harness::run(sharp::stoland::program(), run9);
+  const auto& late = waited.configs.front().touchdown;
+  CHECK((!late.occurred || late.x_ft > 2000));  // past the 2000 ft runway
+}

@@ -325,6 +325,7 @@ TEST_CASE("full auto: ID(2) arms mode 1 on three axes, engaged once the guidance
   CHECK(at(b, cell::IATARM) == 0);
 
   SECTION("the MLS button in 4D arms the glide slope behind it; it engages on the last segment") {
+    set(b, cell::IHCG.number, 1500);  // above IG4GSH: the handover waits for the band
     set(b, button(14), kSet);
     frame(emulated, b);
     CHECK(at(b, cell::IPMODE) == 1);
@@ -347,6 +348,30 @@ TEST_CASE("full auto: ID(2) arms mode 1 on three axes, engaged once the guidance
     CHECK(at(b, cell::IG4GSA) == 0);
     CHECK(at(b, cell::IRMODE) == 1);
     CHECK(at(b, cell::IATENG) == 4);
+  }
+
+  SECTION("below IG4GSH the glide slope behind 4D engages on the last segment outside the band too") {
+    set(b, button(14), kSet);
+    frame(emulated, b);
+    set(b, cell::IG4WP.number, 5);
+    set(b, cell::IDS14.number, kSet);
+    set(b, cell::IBTAGS.number, 0.3);  // outside the band
+    set(b, cell::IHCG.number, 701);
+    frame(emulated, b);
+    CHECK(at(b, cell::IPMODE) == 1);
+    SECTION("IG4GSH 0 waits for the band at any height") {
+      set(b, cell::IG4GSH.number, 0);
+      set(b, cell::IHCG.number, 300);
+      frame(emulated, b);
+      CHECK(at(b, cell::IPMODE) == 1);
+    }
+    SECTION("below it") {
+      set(b, cell::IHCG.number, 699);
+      frame(emulated, b);
+      CHECK(at(b, cell::IPMODE) == 14);
+      CHECK(at(b, cell::IG4GSA) == 0);
+      CHECK(at(b, cell::IGSCPD) == kSet);  // captured: PAMLS's check and its band are passed
+    }
   }
   SECTION("another vertical mode leaves 4D and drops the glide slope behind it; the 4D speed stays") {
     set(b, button(14), kSet);
