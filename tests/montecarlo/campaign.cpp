@@ -208,9 +208,9 @@ TEST_CASE("the statistics' size depends on the layout, not on the number of runs
   CHECK(few.runs() == 3);
   CHECK(more.runs() == 40);
   CHECK(few.cells().size() == more.cells().size());
-  // 2 configurations x 6 variables x 3 points, 9 per-run scalars each, 1 difference set of the
-  // samples and the touchdown's six.
-  CHECK(few.cells().size() == 2 * (6 * 3 + 9) + 6 * 3 + 6);
+  // 2 configurations x 6 variables x 3 points, 10 per-run scalars each, 1 difference set of the
+  // samples and the touchdown's seven.
+  CHECK(few.cells().size() == 2 * (6 * 3 + 10) + 6 * 3 + 7);
   CHECK(few.axis() == mc::PointAxis::time);
 }
 

@@ -82,6 +82,15 @@ TEST_CASE("a bad campaign is an error at its place in the file", "[montecarlo][s
       {"transitions = \"IPMODE\"\n", 8, 15, "'transitions' is a non-empty array"},
       {"transitions = [\"IPMODE=eight\"]\n", 8, 16, "a transition is CELL or CELL=VALUE, VALUE a number"},
       {"transitions = [\"NOSUCH=1\"]\n", 8, 16, "the STL common block has no cell NOSUCH"},
+      // The touchdown zone of the `landed` scalar.
+      {"touchdown_zone = 600\n", 8, 18, "touchdown_zone is a table"},
+      {"touchdown_zone = { x_min_ft = 0, x_max_ft = 600 }\n", 8, 18, "touchdown_zone needs 'sink_max_fps'"},
+      {"touchdown_zone = { x_min_ft = 0, x_max_ft = 600, sink_max_fps = 5, sink = 1 }\n", 8, 68,
+       "unknown key 'sink' in touchdown_zone"},
+      {"touchdown_zone = { x_min_ft = 600, x_max_ft = 0, sink_max_fps = 5 }\n", 8, 47, "x_max_ft is above x_min_ft"},
+      {"touchdown_zone = { x_min_ft = 0, x_max_ft = 600, sink_max_fps = 0 }\n", 8, 65, "sink_max_fps is above 0"},
+      {"touchdown_zone = { x_min_ft = 0, x_max_ft = 600, sink_max_fps = 5, first_contact = 1 }\n", 8, 84,
+       "first_contact is true or false"},
   };
   for (const Bad& b : cases) {
     const std::string text = std::string(kHead) + b.table;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 
 #include "avionics-fixed/program.hpp"
 #include "harness/run.hpp"
@@ -138,6 +139,40 @@ TEST_CASE("a landing campaign keeps the touchdown's attitude and which wheel tou
   CHECK_THAT(mc::statistics_html(c, s), Catch::Contains("nose_first"));
 }
 
+TEST_CASE("landed: the touchdown zone counts the runs that meet it, the first wheel's sink with them",
+          "[montecarlo][touchdown]") {
+  const auto campaign = [](const std::string& zone) {
+    std::string text = kLanding;
+    const std::string variables = "variables = [\"altitude\", \"airspeed\"]\n";
+    text.insert(text.find(variables) + variables.size(), "touchdown_zone = " + zone + "\n");
+    return mc::parse_campaign(text, "landing.toml", sharp::stoland::program());
+  };
+  const mc::Campaign wide = campaign("{ x_min_ft = -1e6, x_max_ft = 1e6, sink_max_fps = 100 }");
+  const mc::Layout layout(wide);
+  const mc::RunRecord r = mc::fly(wide, 0);
+  for (std::size_t k = 0; k < layout.configs; ++k) CHECK(r.values[layout.scalar(k, mc::kLanded)] == 1);
+  // Unflared, the nose wheel meets the runway harder than the mains after it (the strut pitches the
+  // aircraft up): a limit just above the mains' sinks lands every run on the mains alone, not every
+  // run with both.
+  const mc::Statistics s = serial(wide);
+  const mc::Streaming mains = cell(s, "fixed", "sink_rate").exact();
+  const auto between = [&](std::string_view more) {
+    return fmt::format("{{ x_min_ft = -1e6, x_max_ft = 1e6, sink_max_fps = {}{} }}", mains.max() + 0.01, more);
+  };
+  const mc::Statistics both = serial(campaign(between("")));
+  const mc::Statistics alone = serial(campaign(between(", first_contact = false")));
+  CHECK(cell(alone, "fixed", "landed").exact().mean() == 1);
+  CHECK(cell(both, "fixed", "landed").exact().mean() < 1);
+  CHECK(cell(both, "fixed", "landed").exact().count() == 6);
+  // Outside the zone along x: none.
+  const mc::Statistics far = serial(campaign("{ x_min_ft = 1e5, x_max_ft = 2e5, sink_max_fps = 100 }"));
+  CHECK(cell(far, "fixed", "landed").exact().mean() == 0);
+  // The summary: the count and its exact 95 % interval (6 of 6: 54.1 % to 100 %).
+  CHECK_THAT(mc::landing_summary(wide, s), Catch::Contains("fixed        6 of 6 (100.0 %, 95 % interval 54.1 to 100.0 %)"));
+  CHECK(mc::landing_summary(mc::parse_campaign(kLanding, "landing.toml", sharp::stoland::program()), s).empty());
+  CHECK(mc::statistics_json(wide, s)["touchdown_zone"]["first_contact"] == true);
+}
+
 TEST_CASE("a run that does not touch down has no touchdown", "[montecarlo][touchdown]") {
   std::string text = kLanding;
   text.replace(text.find("duration_s = 75.0"), 17, "duration_s = 5.0");
@@ -149,6 +184,7 @@ TEST_CASE("a run that does not touch down has no touchdown", "[montecarlo][touch
   CHECK(cell(s, "fixed", "sink_rate").exact().count() == 0);
   CHECK(cell(s, "fixed", "touchdown_theta").exact().count() == 0);
   CHECK(cell(s, "fixed", "nose_first").exact().count() == 0);  // no wheel touched: no sample
+  CHECK(cell(s, "fixed", "landed").exact().count() == 0);      // no touchdown zone given: no sample
   CHECK(s.touchdowns().empty());
   CHECK_THAT(mc::statistics_html(c, s), Catch::Contains("no run touched down"));
 }

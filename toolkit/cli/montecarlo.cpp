@@ -120,7 +120,8 @@ void replay(const mc::Campaign& c, std::uint64_t run, const std::string& scenari
                              r.values[layout.scalar(k, mc::kTouchdownX)], r.values[layout.scalar(k, mc::kTouchdownY)],
                              r.values[layout.scalar(k, mc::kSinkRate)], r.values[layout.scalar(k, mc::kTouchdownTheta)],
                              r.values[layout.scalar(k, mc::kTouchdownAtStop)] == 1 ? " (at the stop height)" : "");
-    std::cout << fmt::format("  nose wheel first {}\n", r.values[layout.scalar(k, mc::kNoseFirst)]);
+    std::cout << fmt::format("  nose wheel first {}, landed {}\n", r.values[layout.scalar(k, mc::kNoseFirst)],
+                             r.values[layout.scalar(k, mc::kLanded)]);
     for (std::size_t t = 0; t < layout.transitions; ++t)
       std::cout << fmt::format("  {} at {} s\n", mc::transition_quantity(c.spec.transitions[t]),
                                r.values[layout.scalar(k, mc::kFirstTransition + t)]);
@@ -170,7 +171,7 @@ void run_montecarlo(const MonteCarloOptions& o, const mc::mpi::Job& job) {
   if (!out.complete)
     std::cout << fmt::format("stopped after {} runs: sharp montecarlo {} --db {} --resume completes it\n", out.flown,
                              o.scenario, o.db);
-  std::cout << mc::statistics_table(out.statistics);
+  std::cout << mc::statistics_table(out.statistics) << mc::landing_summary(c, out.statistics);
   write_outputs(o.outputs, c, out.statistics);
 }
 
@@ -179,7 +180,7 @@ void run_merge(const std::vector<std::string>& files, const Outputs& outputs) {
   const mc::Merged m = mc::merge(paths, stoland::program());
   std::cout << fmt::format("campaign {}: seed {}, {} runs merged from {} database(s)\n", m.campaign.scenario.name,
                            m.campaign.spec.seed, m.statistics.runs(), files.size());
-  std::cout << mc::statistics_table(m.statistics);
+  std::cout << mc::statistics_table(m.statistics) << mc::landing_summary(m.campaign, m.statistics);
   write_outputs(outputs, m.campaign, m.statistics);
 }
 

@@ -91,6 +91,16 @@ double transition_time(const harness::RunResult& result, const harness::ConfigRu
   return kMissing;
 }
 
+// The first contact's sink counts too: a nose wheel that meets the runway hard is a hard landing
+// however gently the mains follow it.
+bool landed(const TouchdownZone& z, const harness::ConfigRun& run) {
+  if (!run.touchdown.occurred) return false;
+  const bool in_zone = run.touchdown.x_ft >= z.x_min_ft && run.touchdown.x_ft <= z.x_max_ft;
+  const bool soft = run.touchdown.sink_rate_fps < z.sink_max_fps &&
+                    (!z.first_contact || !run.first_contact.occurred || run.first_contact.sink_rate_fps < z.sink_max_fps);
+  return in_zone && soft;
+}
+
 void measure_run_scalars(const Campaign& c, const harness::RunResult& result, std::size_t config,
                          std::vector<double>& values) {
   const Layout layout(c);
@@ -106,6 +116,7 @@ void measure_run_scalars(const Campaign& c, const harness::RunResult& result, st
     values[layout.scalar(config, kTouchdownTheta)] = aircraft::deg(run.touchdown.theta_rad);
   }
   if (run.first_contact.occurred) values[layout.scalar(config, kNoseFirst)] = run.first_contact.nose_first ? 1.0 : 0.0;
+  if (c.spec.zone) values[layout.scalar(config, kLanded)] = landed(*c.spec.zone, run) ? 1.0 : 0.0;
   for (std::size_t t = 0; t < layout.transitions; ++t) {
     const Transition tr = parse_transition(c.spec.transitions[t]);
     const int cell = *harness::find_cell(*c.program->block, tr.cell);

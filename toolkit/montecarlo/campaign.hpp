@@ -45,7 +45,7 @@ harness::Scenario run_scenario(const Campaign& c, std::uint64_t run);
 // transitions (NaN if the cell never changed).
 struct Layout {
   std::size_t configs = 0, variables = 0, points = 0, transitions = 0;
-  static constexpr std::size_t kScalars = 9;
+  static constexpr std::size_t kScalars = 10;
   explicit Layout(const Campaign& c);
   std::size_t scalars() const { return kScalars + transitions; }
   std::size_t per_config() const { return variables * points + scalars(); }
@@ -69,15 +69,18 @@ inline constexpr std::array<RunScalar, Layout::kScalars> kRunScalars{{{"overflow
                                                                       {"sink_rate", "ft/s"},
                                                                       {"touchdown_at_stop", ""},
                                                                       {"touchdown_theta", "deg"},
-                                                                      {"nose_first", ""}}};
+                                                                      {"nose_first", ""},
+                                                                      {"landed", ""}}};
 // Where the touchdown's are among them, and the first transition (Layout::scalar's `which`).
 // touchdown_at_stop is 1 when the run's touchdown is its stop at the stop height, before the main
 // wheels touched (harness::ConfigRun::touchdown), 0 for a wheel contact: its mean is the fraction.
 // touchdown_theta is the pitch attitude there. nose_first is 1 when the nose wheel met the runway
 // before the mains (harness::ConfigRun::first_contact), 0 when a main wheel was first, NaN when no
 // wheel touched: its mean is the fraction of nose-first landings among the runs that touched.
+// landed is 1 when the run meets the spec's touchdown zone (a run that never touched down does not), 0
+// when it does not, NaN without a zone: its mean is the fraction of the runs that land.
 inline constexpr std::size_t kTouchdownX = 3, kTouchdownY = 4, kSinkRate = 5, kTouchdownAtStop = 6,
-                             kTouchdownTheta = 7, kNoseFirst = 8, kFirstTransition = Layout::kScalars;
+                             kTouchdownTheta = 7, kNoseFirst = 8, kLanded = 9, kFirstTransition = Layout::kScalars;
 // "transition.IGSENG": the quantity of a transition time.
 std::string transition_quantity(const std::string& cell);
 

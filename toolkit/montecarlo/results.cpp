@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include <boost/math/distributions/binomial.hpp>
 #include <fmt/format.h>
 
 #include "montecarlo/database.hpp"
@@ -47,6 +48,26 @@ std::string statistics_table(const Statistics& s) {
   return out;
 }
 
+std::string landing_summary(const Campaign& c, const Statistics& s) {
+  if (!c.spec.zone) return "";
+  const TouchdownZone& z = *c.spec.zone;
+  std::string out = fmt::format("\nlanded: the touchdown at x {} to {} ft, below {} ft/s there{}\n", z.x_min_ft, z.x_max_ft,
+                                z.sink_max_fps, z.first_contact ? " and at the first wheel's contact" : "");
+  for (const Cell& cell : s.cells()) {
+    if (cell.difference || cell.point || cell.quantity != kRunScalars[kLanded].name) continue;
+    const Streaming e = cell.exact();
+    const auto n = static_cast<double>(e.count());
+    if (n == 0) continue;
+    const double landed = std::round(e.mean() * n);
+    using boost::math::binomial_distribution;
+    const double low = binomial_distribution<>::find_lower_bound_on_p(n, landed, 0.025);
+    const double high = binomial_distribution<>::find_upper_bound_on_p(n, landed, 0.025);
+    out += fmt::format("  {:<12} {:.0f} of {:.0f} ({:.1f} %, 95 % interval {:.1f} to {:.1f} %)\n", cell.config, landed, n,
+                       100 * landed / n, 100 * low, 100 * high);
+  }
+  return out;
+}
+
 std::string statistics_csv(const Statistics& s) {
   std::string out = "config,quantity,unit,point,point_unit,n,stat_mean,stat_variance,mean,variance,min,max\n";
   const std::string_view axis = point_unit(s.axis());
@@ -73,6 +94,11 @@ nlohmann::json statistics_json(const Campaign& c, const Statistics& s) {
   for (const Dispersion& d : c.spec.dispersions) dispersions.push_back(d.target);
   doc["dispersions"] = dispersions;
   doc["transitions"] = c.spec.transitions;
+  if (const auto& z = c.spec.zone)
+    doc["touchdown_zone"] = {{"x_min_ft", z->x_min_ft},
+                             {"x_max_ft", z->x_max_ft},
+                             {"sink_max_fps", z->sink_max_fps},
+                             {"first_contact", z->first_contact}};
   nlohmann::json cells = nlohmann::json::array();
   for (const Cell& cell : s.cells()) {
     const Streaming e = cell.exact();

@@ -12,6 +12,9 @@
 namespace sharp::montecarlo {
 
 std::string statistics_table(const Statistics& s);
+// With a touchdown zone: per configuration, the runs that landed in it, of those flown, with the
+// exact (Clopper-Pearson) 95 % interval of the fraction; empty without one.
+std::string landing_summary(const Campaign& c, const Statistics& s);
 std::string statistics_csv(const Statistics& s);
 nlohmann::json statistics_json(const Campaign& c, const Statistics& s);
 // One self-contained page (docs/montecarlo.md, "HTML report"): the mean +- sigma band of each

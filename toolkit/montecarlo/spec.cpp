@@ -280,6 +280,25 @@ std::vector<std::string> read_transitions(const Reader& r, const toml::node& nod
   return out;
 }
 
+TouchdownZone read_zone(const Reader& r, const toml::node& node) {
+  const toml::table* t = node.as_table();
+  if (!t) r.fail(node, "touchdown_zone is a table { x_min_ft, x_max_ft, sink_max_fps [, first_contact] }");
+  r.keys(*t, {"x_min_ft", "x_max_ft", "sink_max_fps", "first_contact"}, "touchdown_zone");
+  const auto need = [&](std::string_view key) {
+    const auto v = r.number(*t, key);
+    if (!v) r.fail(node, fmt::format("touchdown_zone needs '{}' (x_min_ft, x_max_ft and sink_max_fps)", key));
+    return *v;
+  };
+  TouchdownZone z{need("x_min_ft"), need("x_max_ft"), need("sink_max_fps")};
+  if (const toml::node* n = t->get("first_contact")) {
+    if (!n->is_boolean()) r.fail(*n, "first_contact is true or false");
+    z.first_contact = *n->value<bool>();
+  }
+  if (!(z.x_min_ft < z.x_max_ft)) r.fail(*t->get("x_max_ft"), "x_max_ft is above x_min_ft");
+  if (!(z.sink_max_fps > 0)) r.fail(*t->get("sink_max_fps"), "sink_max_fps is above 0");
+  return z;
+}
+
 std::vector<double> read_points(const Reader& r, const toml::node& node, PointAxis axis, double duration_s) {
   std::vector<double> out;
   for (const toml::node& p : r.array(node, axis == PointAxis::time ? "points_s" : "points_x_ft")) {
@@ -330,7 +349,9 @@ Spec parse_spec(std::string_view text, const std::filesystem::path& file, const 
   if (!node) return spec;
   const toml::table* t = node->as_table();
   if (!t) r.fail(*node, "'montecarlo' must be a table");
-  r.keys(*t, {"runs", "seed", "points_s", "points_x_ft", "variables", "dispersion", "transitions"}, "[montecarlo]");
+  r.keys(*t, {"runs", "seed", "points_s", "points_x_ft", "variables", "dispersion", "transitions",
+                "touchdown_zone"},
+         "[montecarlo]");
   if (const toml::node* n = t->get("runs")) spec.runs = r.integer(*n, "runs", 1);
   if (const toml::node* n = t->get("seed")) spec.seed = r.integer(*n, "seed", 0);
   const toml::node* times = t->get("points_s");
@@ -344,6 +365,7 @@ Spec parse_spec(std::string_view text, const std::filesystem::path& file, const 
   if (const toml::node* n = t->get("variables")) spec.variables = read_variables(r, *n);
   if (const toml::node* n = t->get("dispersion")) spec.dispersions = read_dispersions(r, *n, scenario, cells);
   if (const toml::node* n = t->get("transitions")) spec.transitions = read_transitions(r, *n, cells);
+  if (const toml::node* n = t->get("touchdown_zone")) spec.zone = read_zone(r, *n);
   return spec;
 }
 

@@ -69,6 +69,14 @@ struct Dispersion {
   SourcePos pos;
 };
 
+// What a landing must meet to count (the `landed` scalar): the touchdown's x within [x_min, x_max]
+// and the sink rate below sink_max at the touchdown and, with first_contact, at the first wheel's
+// contact too (a nose wheel that met the runway before the mains).
+struct TouchdownZone {
+  double x_min_ft = 0, x_max_ft = 0, sink_max_fps = 0;
+  bool first_contact = true;
+};
+
 struct Spec {
   std::uint64_t runs = 100;
   std::uint64_t seed = 0;              // default: the scenario's seed
@@ -78,6 +86,7 @@ struct Spec {
   std::vector<Dispersion> dispersions;
   // "IPMODE": the first operate time the cell changes; "IPMODE=8": the first it holds 8.
   std::vector<std::string> transitions;
+  std::optional<TouchdownZone> zone;  // none: `landed` has no samples
 };
 
 struct Transition {
