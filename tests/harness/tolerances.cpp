@@ -1,6 +1,7 @@
 // The verdict's float-against-fixed tolerances beyond the per-cell bounds (docs/harness.md, "Divergence
 // and tolerances"): [tolerance] touchdown, read with its faults at file:line:column and judged between
-// every pair of configurations, and a discrete decision taken a few frames apart (Tolerance::transition).
+// every pair of configurations, a discrete decision taken a few frames apart (Tolerance::transition),
+// a bound carrying its inputs' differences (Tolerance::carried), and the trajectories judged in the air.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -193,4 +194,81 @@ TEST_CASE("a discrete decision a few frames apart explains the transient that fo
     set_cell(follower, r, mode, 0, 25, 1);
     CHECK(fails_with(comparison_document(r), "IRMODE differs between float and fixed"));
   }
+}
+
+// A cell declared a function of inputs the forms compute each their own way (Tolerance::carried): its
+// bound at a frame is its own plus the gain times the inputs' difference at that frame (an array's
+// largest element's; a gain `times` a cell of the first run). IG4PHR carries IVGNAV at 0.5 deg per
+// ft/s, IG4SPH WPINTZ's times IWPTI at 1.6878 ft/s per kt of IG4VR; the follower's cells are edited.
+TEST_CASE("a cell's bound carries its inputs' differences at each frame", "[tolerance][compare]") {
+  Program program = stoland::program();
+  for (RoutineSpec& routine : program.routines)
+    for (Tolerance& t : routine.tolerances) {
+      if (t.cell == "IG4PHR") t.loop_lsb = 0, t.carried = {{"IVGNAV", 0.5}}, t.carried_why = "the bank's V";
+      if (t.cell == "IG4SPH") t.loop_lsb = 0, t.carried = {{"IWPTI", 1.6878, "IG4VR"}}, t.carried_why = "the times";
+    }
+  const Scenario s = parse_scenario(attitude_hold("mode = \"lockstep\"\nflying = \"fixed\"\n"), "s.toml");
+  RunResult r = run(stoland::program(), s);
+  r.program = &program;
+  const std::size_t speed = column(r, "IVGNAV"), bank = column(r, "IG4PHR");
+  const std::size_t phantom = column(r, "IG4SPH"), time = column(r, "IWPTI(5)"), reference = column(r, "IG4VR");
+  const double bank_lsb = program.block->covering(*find_cell(*program.block, "IG4PHR"))->lsb();
+  const double bank_bound = 4 * bank_lsb;  // IG4PHR's one call's bound, 4 counts
+  ConfigRun& follower = config(r, "float");
+  for (ConfigRun& c : r.configs) set_cell(c, r, reference, 0, 40, 72);
+  REQUIRE(comparison_document(r)["verdict"]["pass"] == true);
+
+  SECTION("a difference within the input's share passes, and the row says why") {
+    add_to_cell(follower, r, speed, 10, 20, 2.0);        // 2 ft/s: 1 deg of IG4PHR carried
+    add_to_cell(follower, r, bank, 10, 20, 0.9 + bank_bound);
+    const nlohmann::json doc = comparison_document(r);
+    INFO(doc["verdict"].dump(1));
+    CHECK(doc["verdict"]["pass"] == true);
+    CHECK(cell_row(doc, "IG4PHR", "float", "fixed")["tolerance_carried"] == "the bank's V");
+  }
+  SECTION("beyond it, or where the input agrees, it fails") {
+    add_to_cell(follower, r, speed, 10, 20, 2.0);
+    add_to_cell(follower, r, bank, 10, 20, 1.1 + bank_bound);
+    CHECK(fails_with(comparison_document(r), "IG4PHR differs between float and fixed"));
+    add_to_cell(follower, r, bank, 10, 20, -1.1 - bank_bound);
+    add_to_cell(follower, r, bank, 25, 26, 0.9 + bank_bound);  // the speeds agree at frame 25
+    CHECK(fails_with(comparison_document(r), "IG4PHR differs between float and fixed"));
+  }
+  SECTION("an array's largest element carries, times the named cell") {
+    add_to_cell(follower, r, time, 0, 40, 0.2);  // 0.2 s at 72 kt: 24.3 ft
+    add_to_cell(follower, r, phantom, 5, 6, 24 + 12);
+    CHECK(comparison_document(r)["verdict"]["pass"] == true);
+    add_to_cell(follower, r, phantom, 5, 6, 1.0);
+    CHECK(fails_with(comparison_document(r), "IG4SPH differs between float and fixed"));
+  }
+}
+
+// With a float form the trajectories are judged up to the first wheel contact of either flight (the
+// impact and the roll-out are the touchdowns' comparison's); between forms without float, throughout.
+TEST_CASE("the trajectories are judged in the air", "[tolerance][compare]") {
+  const Scenario s = parse_scenario(attitude_hold(), "s.toml");
+  RunResult r = run(stoland::program(), s);
+  const auto theta = static_cast<std::size_t>(
+      std::find_if(kTrajectory.begin(), kTrajectory.end(), [](const TrajectoryVariable& v) { return v.name == "theta"; }) -
+      kTrajectory.begin());
+  const auto offset = [&](ConfigRun& c, std::size_t from, double by) {
+    for (std::size_t k = from; k < c.frames; ++k) c.trajectory[k * kTrajectory.size() + theta] += by;
+  };
+  const auto contact = [&](double time_s) {  // the fixed and 1819A flights, which are one
+    for (ConfigRun* c : {&config(r, "fixed"), &config(r, "1819")}) c->first_contact.occurred = true, c->first_contact.time_s = time_s;
+  };
+  REQUIRE(comparison_document(r)["verdict"]["pass"] == true);
+  offset(config(r, "float"), 30, 1.0);  // 1 deg from frame 30 (1.5 s) on, against theta's 0.1
+  CHECK(fails_with(comparison_document(r), "trajectory theta differs between float and fixed"));
+  contact(1.5);  // the fixed flight's nose wheel meets the runway at frame 30
+  const nlohmann::json doc = comparison_document(r);
+  INFO(doc["verdict"].dump(1));
+  CHECK(doc["verdict"]["pass"] == true);
+  for (const auto& d : doc["trajectory_divergence"])
+    if (d["b"] == "float" || d["a"] == "float") CHECK(d["judged_until_s"] == Approx(1.5));
+  contact(1.6);  // two frames later: the offset is in the air
+  CHECK(fails_with(comparison_document(r), "trajectory theta differs between float and fixed"));
+  contact(1.5);
+  offset(config(r, "1819"), 35, 1e-9);  // fixed against 1819A: to the bit, on the runway too
+  CHECK(fails_with(comparison_document(r), "trajectory theta differs between fixed and 1819"));
 }

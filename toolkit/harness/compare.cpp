@@ -12,6 +12,7 @@
 #include "aircraft/units.hpp"
 #include "common/common_block.hpp"
 #include "harness/cells.hpp"
+#include "support/error.hpp"
 
 namespace sharp::harness {
 
@@ -30,8 +31,9 @@ struct Difference {
   std::optional<std::size_t> first_beyond;
 };
 
-template <class At>
-Difference difference(std::size_t frames, double tolerance, At diff_at) {
+// `bound_at(k)`: the tolerance at frame k.
+template <class Bound, class At>
+Difference difference(std::size_t frames, Bound bound_at, At diff_at) {
   Difference d;
   double sum = 0;
   for (std::size_t k = 0; k < frames; ++k) {
@@ -42,7 +44,7 @@ Difference difference(std::size_t frames, double tolerance, At diff_at) {
       d.max_frame = k;
     }
     sum += e * e;
-    if (!d.first_beyond && m > tolerance) d.first_beyond = k;
+    if (!d.first_beyond && m > bound_at(k)) d.first_beyond = k;
   }
   d.rms = frames ? std::sqrt(sum / static_cast<double>(frames)) : 0;
   return d;
@@ -105,6 +107,48 @@ bool within_transition(const RunResult& r, const ConfigRun& a, const ConfigRun& 
 
 std::string_view why_of(const Tolerance& t) { return t.loop_lsb > t.lsb ? t.loop_why : t.why; }
 
+// Two runs' values of column i at frame k, a - b; an angle in degrees the short way round: a heading
+// of 359.9 against 0.1 (IPSIA is 0..360) is 0.2 deg apart, and no two forms' angles differ by half a
+// turn within any tolerance.
+double cell_difference(const ConfigRun& a, const ConfigRun& b, const common::CellSpec* spec, std::size_t i,
+                       std::size_t columns, std::size_t k) {
+  const double e = a.at(k, i, columns) - b.at(k, i, columns);
+  return spec && spec->unit == "deg" ? std::remainder(e, 360.0) : e;
+}
+
+// The columns of a carried input: the cell, or each element NAME(i) of an array.
+std::vector<std::size_t> columns_of(const RunResult& r, std::string_view name) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < r.cell_names.size(); ++i) {
+    const std::string_view n = r.cell_names[i];
+    if (n == name || (n.size() > name.size() && n.starts_with(name) && n[name.size()] == '(')) out.push_back(i);
+  }
+  return out;
+}
+
+// What a declared tolerance's carried inputs add to the cell's bound at each frame (physical units):
+// each input's gain times its largest difference between the two runs there (Tolerance::carried).
+std::vector<double> carried_bounds(const RunResult& r, const ConfigRun& a, const ConfigRun& b, const Tolerance* t,
+                                   std::size_t frames) {
+  if (!t || t->carried.empty()) return {};
+  std::vector<double> out(frames, 0.0);
+  const std::size_t n = r.cells.size();
+  for (const CarriedInput& input : t->carried) {
+    const std::vector<std::size_t> columns = columns_of(r, input.cell);
+    const std::vector<std::size_t> times = input.times.empty() ? std::vector<std::size_t>{} : columns_of(r, input.times);
+    if (columns.empty() || (!input.times.empty() && times.size() != 1))
+      throw Error(fmt::format("{}'s tolerance carries {} (times {}), which the comparison does not record", t->cell,
+                              input.cell, input.times.empty() ? "1" : input.times));
+    for (std::size_t k = 0; k < frames; ++k) {
+      double largest = 0;
+      for (std::size_t j : columns)
+        largest = std::max(largest, std::fabs(cell_difference(a, b, r.program->block->covering(r.cells[j]), j, n, k)));
+      out[k] += input.gain * (times.empty() ? 1.0 : std::fabs(a.at(k, times.front(), n))) * largest;
+    }
+  }
+  return out;
+}
+
 json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.compared_cells()[ia];
   const ConfigRun& b = r.compared_cells()[ib];
@@ -124,15 +168,11 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                            : named != tol.cells.end() ? named->second
                            : declared                 ? std::max({declared->lsb, declared->loop_lsb, tol.lsb})
                                                       : tol.lsb;
-    // An angle in degrees differs the short way round: a heading of 359.9 against 0.1 (IPSIA is 0..360)
-    // is 0.2 deg apart, and no two forms' angles differ by half a turn within any tolerance.
-    const bool angle = spec && spec->unit == "deg";
-    const auto signed_difference = [&](std::size_t k) {
-      const double e = a.at(k, i, n) - b.at(k, i, n);
-      return angle ? std::remainder(e, 360.0) : e;
-    };
-    const auto cell_difference = [&](std::size_t k) { return std::fabs(signed_difference(k)); };
-    Difference d = difference(frames, tol_lsb * lsb, signed_difference);
+    const bool scenario_bound = exact || named != tol.cells.end();
+    const std::vector<double> carried = scenario_bound ? std::vector<double>{} : carried_bounds(r, a, b, declared, frames);
+    const auto bound_at = [&](std::size_t k) { return tol_lsb * lsb + (carried.empty() ? 0.0 : carried[k]); };
+    const auto signed_difference = [&](std::size_t k) { return cell_difference(a, b, spec, i, n, k); };
+    Difference d = difference(frames, bound_at, signed_difference);
     if (exact && !d.first_beyond) {  // the same value in another pattern (-0 and +0) is a divergence too
       for (std::size_t k = 0; k < frames && !d.first_beyond; ++k)
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
@@ -145,7 +185,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
         d.first_beyond && !why && open.empty() && !exact && named == tol.cells.end() && declared &&
                 !declared->transitions.empty() &&
                 within_transition(r, a, b, *declared, frames,
-                                  [&](std::size_t k) { return cell_difference(k) > tol_lsb * lsb; })
+                                  [&](std::size_t k) { return std::fabs(signed_difference(k)) > bound_at(k); })
             ? declared->transition_why
             : std::string_view{};
     const bool pass = !d.first_beyond || why || !open.empty() || !shifted.empty();
@@ -167,7 +207,8 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
                    {"tolerance_lsb", tol_lsb},
-                   {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
+                   {"tolerance_why", !scenario_bound && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
+                   {"tolerance_carried", carried.empty() ? json(nullptr) : json(std::string(declared->carried_why))},
                    {"pass", pass},
                    {"exception", why              ? json(std::string(why->why))
                                  : !open.empty()    ? json(std::string(open))
@@ -177,18 +218,30 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
   return out;
 }
 
+// The frames a flight spends in the air: up to its first wheel contact (any strut's, the nose wheel's
+// often seconds before the mains'), or all of them.
+std::size_t airborne_frames(const RunResult& r, const ConfigRun& c) {
+  if (!c.first_contact.occurred) return c.frames;
+  return std::min(c.frames, static_cast<std::size_t>(std::max(0.0, std::ceil(c.first_contact.time_s / r.frame_s))));
+}
+
+// Between forms with float the trajectories are judged in the air, up to the first wheel contact of
+// either flight: from there one aircraft meets the runway a frame or more before the other (the impact's
+// pitch rate and the elevator's answer to it, then the roll-out's heading and position), which the
+// touchdowns' comparison judges. Between forms without float, the whole run to the bit.
 json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.configs[ia];
   const ConfigRun& b = r.configs[ib];
   const bool exact = !uses_float(*a.avionics) && !uses_float(*b.avionics);
-  const std::size_t frames = std::min(a.frames, b.frames);
+  const std::size_t frames =
+      exact ? std::min(a.frames, b.frames) : std::min({a.frames, b.frames, airborne_frames(r, a), airborne_frames(r, b)});
   const std::size_t n = kTrajectory.size();
   json out = json::array();
   for (std::size_t v = 0; v < n; ++v) {
     const TrajectoryVariable& var = kTrajectory[v];
     const auto named = r.scenario->tolerances.trajectory.find(var.name);
     const double tol = exact ? 0.0 : (named != r.scenario->tolerances.trajectory.end() ? named->second : var.tolerance);
-    const Difference d = difference(frames, tol, [&](std::size_t k) {
+    const Difference d = difference(frames, [&](std::size_t) { return tol; }, [&](std::size_t k) {
       return a.trajectory[k * n + v] - b.trajectory[k * n + v];
     });
     const bool pass = !d.first_beyond;
@@ -203,6 +256,7 @@ json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, j
                    {"rms", d.rms},
                    {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
                    {"tolerance", tol},
+                   {"judged_until_s", static_cast<double>(frames) * r.frame_s},
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
                    {"pass", pass}});
   }

@@ -75,6 +75,14 @@ struct Exception {
 // How far a cell of the float form may stray from the fixed one, and why: a recursive state
 // accumulates the rounding of each step (a washout's by its time constant over the frame, an
 // integrator's as a random walk), beyond the default tolerance meant for a single computation.
+// An input a cell is computed from which the other form computes its own way (the navigation
+// position, WPINTZ's times): what its difference between the two runs carries into the cell.
+struct CarriedInput {
+  std::string_view cell;  // a cell, or an array's name: the largest difference of its elements
+  double gain = 0;        // the cell's units per the input's unit, the sensitivity's bound
+  std::string_view times = {};  // non-empty: the gain is per unit of this cell's value in the first run
+};
+
 struct Tolerance {
   std::string_view cell;
   double lsb = 0;
@@ -98,6 +106,13 @@ struct Tolerance {
   std::vector<std::string_view> transitions = {};
   int transition_frames = 0;
   std::string_view transition_why = {};
+  // With a float form, the cell's bound at each frame adds every carried input's gain times that
+  // input's difference between the two runs at the same frame (`sharp compare`, both modes): one
+  // call's bound plus what the inputs the cell is a function of carry, as measured, where a bound
+  // from the inputs' own closed-loop bounds would be too loose to catch a slip. `carried_why`: the
+  // sensitivities' derivation.
+  std::vector<CarriedInput> carried = {};
+  std::string_view carried_why = {};
 };
 
 struct RoutineSpec {
