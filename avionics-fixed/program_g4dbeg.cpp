@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string_view>
 
 #include <fmt/format.h>
+
+#include "aircraft/units.hpp"
 
 #include "avionics-fixed/g4dbeg.hpp"
 #include "avionics-fixed/registration.hpp"
@@ -53,6 +56,45 @@ constexpr std::string_view kHorizontalLoop =
     "one call's, plus the navigation position's closed-loop bound (COMFIL's IXNAV, IYNAV, the larger)";
 constexpr std::string_view kHeightLoop = "one call's, plus the navigation height's closed-loop bound (COMFIL's IHNAV)";
 constexpr std::string_view kSpeedLoop = "one call's, plus the along-track error's closed-loop bound (IG4DS) times K_s";
+
+// The cells a function of inputs the two forms compute each their own way (COMFIL's position and
+// ground speed, WPINTZ's centres, courses, stations and times): the first-order sensitivities, each
+// the largest over the registration's intervals, times the inputs' differences at the frame
+// (harness::Tolerance::carried). Bounds from the inputs' own closed-loop bounds (IVGNAV's 10 ft/s:
+// 6.4 deg of bank) would pass a slip in the float form; these follow what the inputs do differ by.
+constexpr double kSteepestBankDeg = 30;  // gnc-notes C6's phi_max, 25-30 deg: R >= V**2 / (g tan phi_max)
+constexpr double kDegPerRad = 180 / std::numbers::pi;
+constexpr std::string_view kCourseCarried =
+    "on an arc the course is the entry's IWPCI plus the swept angle atan2 about the centre: d(course) <= "
+    "d(IWPCI) + (|d(position)| + |d(centre)|) / R per axis, R >= 90**2 / (g tan 30 deg) = 436 ft "
+    "(IVGNAV's slowest 90 ft/s, gnc-notes C6's steepest bank)";
+constexpr std::string_view kBankCarried =
+    "atan(V**2 / g R): d(phi) = sin(2 phi) / V dV <= sin(60 deg) / 90 ft/s rad per ft/s of IVGNAV "
+    "(C6's steepest bank, IVGNAV's slowest)";
+constexpr std::string_view kPhantomCarried =
+    "the phantom at f = (t - T(k-1)) / (T(k) - T(k-1)) between WPINTZ's stations L and times T: "
+    "dS <= max |dL| + V_ref max |dT| (dS/df over the interval's time is the phantom's speed IG4VR)";
+constexpr std::string_view kReferenceCarried = "the phantom's station IG4SPH advanced at IG4VR one for one";
+
+// The gains in physical units: the cell's per the input's.
+void carry_inputs(harness::RoutineSpec& r) {
+  const double shortest_radius_ft =
+      kSlowestFps * kSlowestFps / (aircraft::kGravityFps2 * std::tan(kSteepestBankDeg / kDegPerRad));
+  const double course_per_ft = kDegPerRad / shortest_radius_ft;
+  harness::Tolerance& course = declared(r, "IG4PSR");
+  course.carried = {{"IXNAV", course_per_ft}, {"IYNAV", course_per_ft}, {"IWPXRI", course_per_ft},
+                    {"IWPYRI", course_per_ft}, {"IWPCI", 1.0}};
+  course.carried_why = kCourseCarried;
+  harness::Tolerance& bank = declared(r, "IG4PHR");
+  bank.carried = {{"IVGNAV", std::sin(2 * kSteepestBankDeg / kDegPerRad) / kSlowestFps * kDegPerRad}};
+  bank.carried_why = kBankCarried;
+  harness::Tolerance& phantom = declared(r, "IG4SPH");
+  phantom.carried = {{"IWPLI", 1.0}, {"IWPTI", aircraft::kFpsPerKt, "IG4VR"}};
+  phantom.carried_why = kPhantomCarried;
+  harness::Tolerance& reference = declared(r, "IG4SRF");
+  reference.carried = {{"IG4SPH", 1.0}};
+  reference.carried_why = kReferenceCarried;
+}
 
 void add_loop(harness::RoutineSpec& r, std::string_view cell, double carried, std::string_view why) {
   for (harness::Tolerance& t : r.tolerances)
@@ -115,6 +157,7 @@ void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::Routine
   const double horizontal = std::max(in_counts(tolerance(comfil, "IXNAV"), "IG4EY"),
                                      in_counts(tolerance(comfil, "IYNAV"), "IG4EY"));
   for (std::string_view cell : {"IG4EY", "IG4SAC", "IG4DS"}) add_loop(g4dbeg, cell, horizontal, kHorizontalLoop);
+  carry_inputs(g4dbeg);
   add_loop(g4dbeg, "IG4EH", in_counts(tolerance(comfil, "IHNAV"), "IG4EH"), kHeightLoop);
   const double along = tolerance(g4dbeg, "IG4DS").loop_lsb;
   add_loop(g4dbeg, "IG4VC", std::ceil(along * static_cast<double>(fx::g4::kSpeedGain.value) / 65536.0), kSpeedLoop);

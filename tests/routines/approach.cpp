@@ -1,9 +1,11 @@
 // The MLS approach in the closed loop (docs/approach.md): examples/guidance/glideslope-flare.toml, the
 // glide slope from 632 ft on -6 deg with the STOLAND wind to touchdown in all three forms, its steady
-// start trimmed in that wind, and PAMLS's below-600-ft check with and without LIB.GLID's version.
+// start trimmed in that wind, PAMLS's below-600-ft check with and without LIB.GLID's version, and the
+// example's three-way verdict (mode both) with its measured trajectory tolerances.
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -11,6 +13,7 @@
 #include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
 
@@ -157,4 +160,49 @@ TEST_CASE("PAMLS turns the glide slope off when armed below 600 ft, LIB.GLID's v
       }
     }
   }
+}
+
+// The example in mode both: the lockstep cells within their bounds or explained, the trajectories in
+// the air within the example's [tolerance] trajectory (measured over the seeds 1975-1990:
+// docs/harness.md, "Trajectory tolerances"), the touchdowns within [tolerance] touchdown. The measured
+// tolerance stays a bound a real difference meets: the float flight's height set to the fixed one's
+// plus 1.05 times it over the ten seconds before the first wheel contact fails the verdict; 0.95 times
+// it does not.
+TEST_CASE("the glide-slope example's three-way verdict passes, a height beyond its measured tolerance fails",
+          "[approach]") {
+  const Scenario s = glideslope_flare();
+  REQUIRE(s.mode == CompareMode::both);
+  RunResult r = run(stoland::program(), s);
+  {
+    const nlohmann::json doc = comparison_document(r);
+    INFO(doc["verdict"]["failures"].dump(1));
+    CHECK(doc["verdict"]["pass"] == true);
+  }
+  const auto find = [&](const std::string& name) -> ConfigRun& {
+    const auto it = std::find_if(r.configs.begin(), r.configs.end(), [&](const ConfigRun& c) { return c.name == name; });
+    REQUIRE(it != r.configs.end());
+    return *it;
+  };
+  ConfigRun& floating = find("float");
+  const ConfigRun& fixed = find("fixed");
+  REQUIRE(fixed.first_contact.occurred);
+  REQUIRE(floating.first_contact.occurred);
+  const auto v = static_cast<std::size_t>(
+      std::find_if(kTrajectory.begin(), kTrajectory.end(), [](const TrajectoryVariable& t) { return t.name == "height"; }) -
+      kTrajectory.begin());
+  const double tolerance = s.tolerances.trajectory.at("height");
+  const auto end = static_cast<std::size_t>(
+      std::min(fixed.first_contact.time_s, floating.first_contact.time_s) / r.frame_s);
+  const std::vector<double> flown = floating.trajectory;
+  const auto fails_on_height = [&](double times) {
+    floating.trajectory = flown;
+    for (std::size_t k = end - 200; k < end; ++k)
+      floating.trajectory[k * kTrajectory.size() + v] = fixed.trajectory[k * kTrajectory.size() + v] + times * tolerance;
+    const nlohmann::json doc = comparison_document(r);
+    for (const auto& f : doc["verdict"]["failures"])
+      if (f.get<std::string>().rfind("trajectory height differs between fixed and float", 0) == 0) return true;
+    return false;
+  };
+  CHECK(fails_on_height(1.05));
+  CHECK_FALSE(fails_on_height(0.95));
 }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include <catch2/catch.hpp>
@@ -19,6 +20,7 @@
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/ap4d.hpp"
 #include "avionics-float/block.hpp"
+#include "avionics-float/g4dbeg.hpp"
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
@@ -150,6 +152,10 @@ void lands(const std::string& example, Bounds bounds) {
       ++exact;
     }
   CHECK(exact == r.cells.size());
+  // The three-way verdict: every lockstep cell within its bound or explained, the trajectories in the
+  // air within the example's measured [tolerance] trajectory (docs/harness.md, "Trajectory tolerances").
+  INFO(doc["verdict"]["failures"].dump(1));
+  CHECK(doc["verdict"]["pass"] == true);
 }
 
 // AP4DLT's float form with the cross-track rate's sign reversed, as a slip would write it: the command
@@ -159,6 +165,20 @@ void reversed_rate_ap4dlt(FloatBlock c) {
   if (at(c, cell::IRMODE) != avionics_fixed::fourd::kFullAuto || at(c, cell::IAPEN) == 0) return;
   const double rate_term = at(c, cell::IKG4YD) * avionics_float::limited(at(c, cell::IG4EYD), 200.0);
   at(c, cell::IPHCOM) = avionics_float::limited(at(c, cell::IPHCOM) + 2 * rate_term, at(c, cell::IPHHDL));
+}
+
+// G4DBEG's float form taking V**2 / g R for the reference bank itself, the small-angle slip (tan phi for
+// phi: 0.85 deg more at 20 deg of bank).
+void small_angle_bank_g4dbeg(FloatBlock c) {
+  avionics_float::g4dbeg(c);
+  if (at(c, cell::IG4PHR) == 0) return;
+  at(c, cell::IG4PHR) = std::tan(at(c, cell::IG4PHR) * std::numbers::pi / 180) * 180 / std::numbers::pi;
+}
+
+bool fails_on(const nlohmann::json& doc, const std::string& cell) {
+  for (const auto& f : doc["verdict"]["failures"])
+    if (f.get<std::string>().rfind(cell + " differs between fixed and float", 0) == 0) return true;
+  return false;
 }
 
 }  // namespace
@@ -186,11 +206,20 @@ TEST_CASE("a sign error in the float 4D lateral law fails the lockstep verdict",
     if (r.name == "AP4DLT") r.floating = &reversed_rate_ap4dlt;
   const nlohmann::json good = comparison_document(run(stoland::program(), s));
   const nlohmann::json bad = comparison_document(run(program, s));
-  const auto fails_on = [](const nlohmann::json& doc, const std::string& cell) {
-    for (const auto& f : doc["verdict"]["failures"])
-      if (f.get<std::string>().rfind(cell + " differs between fixed and float", 0) == 0) return true;
-    return false;
-  };
   CHECK_FALSE(fails_on(good, "IPHCOM"));
   CHECK(fails_on(bad, "IPHCOM"));
+}
+
+// G4DBEG's reference bank carries only what IVGNAV's difference explains (Tolerance::carried): with the
+// float form's bank the small-angle slip the lockstep comparison of the TACAN start fails on IG4PHR in
+// its first turn (from 29.8 s), where the right form passes.
+TEST_CASE("a slip in the float 4D guidance's reference bank fails the lockstep verdict", "[full-auto]") {
+  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-tacan.toml");
+  s.mode = CompareMode::lockstep;
+  s.duration_s = 45;
+  harness::Program program = stoland::program();
+  for (RoutineSpec& r : program.routines)
+    if (r.name == "G4DBEG") r.floating = &small_angle_bank_g4dbeg;
+  CHECK_FALSE(fails_on(comparison_document(run(stoland::program(), s)), "IG4PHR"));
+  CHECK(fails_on(comparison_document(run(program, s)), "IG4PHR"));
 }
