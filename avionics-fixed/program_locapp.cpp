@@ -9,11 +9,16 @@
 #include <span>
 #include <string_view>
 
+#include <fmt/format.h>
+
 #include "avionics-fixed/locapp.hpp"
+#include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program_g4dbeg.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/locapp.hpp"
 #include "common/common_block.hpp"
+#include "harness/cells.hpp"
+#include "support/error.hpp"
 
 namespace sharp::stoland {
 namespace {
@@ -174,6 +179,23 @@ constexpr std::string_view kNavigatedIncrement =
     "0.005 deg/ft";
 constexpr double kLargestLatd1DegPerFt = 0.005;  // the registration's ILATD1 interval
 
+// RMLS's IPHCOM in its own mode: LOCT's bank command from the deviation, the navigation's cross rate and
+// LATINT's integral, each an input the two forms compute their own way in the closed loop.
+constexpr std::string_view kTrackCarried =
+    "LOCT: -K_y ILCDEV - K_ydot IYDNAV + ILATD2 IZG5, then limited: the deviation's, the cross rate's and the "
+    "integral's differences times the BLOCK DATA's K_y, K_ydot and ILATD2";
+constexpr std::string_view kLateralCapture =
+    "RMLS's intercept test on the float form's deviation, a hair from the fixed one's, passes a frame apart: the "
+    "roll mode word IRMODE reaches the lateral MLS mode (14) a frame later or earlier, the command steps with it";
+constexpr int kCaptureFrames = 1;
+
+double gain(std::string_view cell) {
+  const std::optional<int> number = harness::find_cell(stl::table(), cell);
+  for (const auto& [n, value] : locapp_block_data())
+    if (number && n == *number) return value;
+  throw Error(fmt::format("the lateral approach's BLOCK DATA has no {}", cell));
+}
+
 }  // namespace
 
 void derive_rmls_loop_tolerances(harness::Program& p) {
@@ -184,6 +206,12 @@ void derive_rmls_loop_tolerances(harness::Program& p) {
   increment.loop_lsb =
       increment.lsb + std::ceil(deviation_ft * kLargestLatd1DegPerFt / block.covering(cell::IDZG5.number)->lsb());
   increment.loop_why = kNavigatedIncrement;
+  // IPHCOM's first declaration is AP4DLT's 4D bound; RMLS's judges the frames of its mode.
+  harness::Tolerance& command = declared(registered(p, "RMLS"), "IPHCOM");
+  command.writer_mode = "IRMODE", command.writer_modes = {static_cast<double>(avionics_fixed::mode::kLateralMls)};
+  command.carried = {{"ILCDEV", gain("IKLCY")}, {"IYDNAV", gain("IKLCYD")}, {"IZG5", gain("ILATD2")}};
+  command.carried_why = kTrackCarried;
+  command.transitions = {"IRMODE"}, command.transition_frames = kCaptureFrames, command.transition_why = kLateralCapture;
 }
 
 Area locapp_area() { return {{rmls(), loct(), decrab()}, {"RMLS"}, locapp_block_data()}; }

@@ -146,6 +146,10 @@ TEST_CASE("the verdict judges every pair's touchdowns", "[tolerance][compare]") 
 TEST_CASE("a discrete decision a few frames apart explains the transient that follows", "[tolerance][compare]") {
   Program program = stoland::program();
   const auto declare = [&](std::string_view cell) {
+    // The first declaration judges every frame: RMLS's own, for its mode, would judge those of IRMODE 14.
+    for (RoutineSpec& routine : program.routines)
+      for (Tolerance& t : routine.tolerances)
+        if (t.cell == cell) t.writer_mode = {};
     for (RoutineSpec& routine : program.routines)
       for (Tolerance& t : routine.tolerances)
         if (t.cell == cell) {
@@ -271,4 +275,28 @@ TEST_CASE("the trajectories are judged in the air", "[tolerance][compare]") {
   contact(1.5);
   offset(config(r, "1819"), 35, 1e-9);  // fixed against 1819A: to the bit, on the runway too
   CHECK(fails_with(comparison_document(r), "trajectory theta differs between fixed and 1819"));
+}
+
+// IPHCOM, which AP4DLT writes in 4D and RMLS in the lateral MLS mode (IRMODE 14), is judged at each
+// frame by its writer's declaration (Tolerance::writer_mode): AP4DLT's derived 1375 counts elsewhere,
+// RMLS's 134 (plus what its inputs carry) where IRMODE is 14.
+TEST_CASE("a cell two routines write is judged by its writer's bound in the writer's mode", "[tolerance][compare]") {
+  const Scenario s = parse_scenario(attitude_hold("mode = \"lockstep\"\nflying = \"fixed\"\n"), "s.toml");
+  RunResult r = run(stoland::program(), s);
+  const std::size_t mode = column(r, "IRMODE"), bank = column(r, "IPHCOM");
+  const double lsb = stoland::program().block->covering(*find_cell(*stoland::program().block, "IPHCOM"))->lsb();
+  for (ConfigRun& c : r.configs) set_cell(c, r, mode, 20, 40, 14);
+  REQUIRE(comparison_document(r)["verdict"]["pass"] == true);
+  ConfigRun& follower = config(r, "float");
+  add_to_cell(follower, r, bank, 5, 10, 200 * lsb);  // in the roll mode 0: AP4DLT's bound, the first declared
+  {
+    const nlohmann::json doc = comparison_document(r);
+    INFO(doc["verdict"].dump(1));
+    CHECK(doc["verdict"]["pass"] == true);
+    CHECK(cell_row(doc, "IPHCOM", "float", "fixed")["tolerance_lsb"] == Approx(1375));
+  }
+  add_to_cell(follower, r, bank, 25, 26, 250 * lsb);  // in RMLS's mode, the largest
+  const nlohmann::json doc = comparison_document(r);
+  CHECK(fails_with(doc, "IPHCOM differs between float and fixed"));
+  CHECK(cell_row(doc, "IPHCOM", "float", "fixed")["tolerance_lsb"] == Approx(134));
 }

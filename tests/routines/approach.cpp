@@ -13,6 +13,8 @@
 #include "avionics-fixed/modes.hpp"
 #include "avionics-fixed/program.hpp"
 #include "avionics-fixed/stl.hpp"
+#include "avionics-float/block.hpp"
+#include "avionics-float/locapp.hpp"
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
@@ -52,6 +54,15 @@ std::size_t first_frame_in(const RunResult& r, const ConfigRun& c, double number
   for (std::size_t k = 0; k < c.frames; ++k)
     if (c.at(k, pmode, n) == number) return k;
   return c.frames;
+}
+
+// RMLS's float form with LOCT's cross-rate term reversed, as a slip would write it: the command adds
+// K_ydot IYDNAV where the law subtracts it (the bank limit kept).
+void reversed_rate_rmls(FloatBlock c) {
+  avionics_float::rmls(c);
+  if (at(c, cell::IRMODE) != mode::kLateralMls || at(c, cell::IAPEN) == 0 || at(c, cell::ILCVLD) == 0) return;
+  const double rate_term = at(c, cell::IKLCYD) * avionics_float::limited(at(c, cell::IYDNAV), 50.0);
+  at(c, cell::IPHCOM) = avionics_float::limited(at(c, cell::IPHCOM) + 2 * rate_term, at(c, cell::IPHHDL));
 }
 
 }  // namespace
@@ -205,4 +216,23 @@ TEST_CASE("the glide-slope example's three-way verdict passes, a height beyond i
   };
   CHECK(fails_on_height(1.05));
   CHECK_FALSE(fails_on_height(0.95));
+}
+
+// RMLS's bank command is judged by its own bound in its mode (Tolerance::writer_mode), not by the 4D
+// law's that precedes it in the program: LOCT's one call's 134 counts plus what the deviation, the
+// cross rate and LATINT's integral carry frame by frame. With the float cross-rate term reversed the
+// lockstep comparison fails on IPHCOM; the right form passes (264 counts at 58.8 s).
+TEST_CASE("a sign error in the float lateral MLS law fails the glide-slope example's lockstep verdict", "[approach]") {
+  Scenario s = glideslope_flare();
+  s.mode = CompareMode::lockstep;
+  harness::Program program = stoland::program();
+  for (RoutineSpec& r : program.routines)
+    if (r.name == "RMLS") r.floating = &reversed_rate_rmls;
+  const auto fails_on_bank = [](const nlohmann::json& doc) {
+    for (const auto& f : doc["verdict"]["failures"])
+      if (f.get<std::string>().rfind("IPHCOM differs between fixed and float", 0) == 0) return true;
+    return false;
+  };
+  CHECK_FALSE(fails_on_bank(comparison_document(run(stoland::program(), s))));
+  CHECK(fails_on_bank(comparison_document(run(program, s))));
 }

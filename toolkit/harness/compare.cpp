@@ -116,13 +116,18 @@ double cell_difference(const ConfigRun& a, const ConfigRun& b, const common::Cel
   return spec && spec->unit == "deg" ? std::remainder(e, 360.0) : e;
 }
 
-// The columns of a carried input: the cell, or each element NAME(i) of an array.
+// The columns of a cell a declaration names: each element NAME(i) of an array, or the cell (by its
+// name, an alias or ARRAY(i)).
 std::vector<std::size_t> columns_of(const RunResult& r, std::string_view name) {
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < r.cell_names.size(); ++i) {
     const std::string_view n = r.cell_names[i];
-    if (n == name || (n.size() > name.size() && n.starts_with(name) && n[name.size()] == '(')) out.push_back(i);
+    if (n.size() > name.size() && n.starts_with(name) && n[name.size()] == '(') out.push_back(i);
   }
+  if (!out.empty()) return out;
+  const std::optional<int> cell = find_cell(*r.program->block, name);
+  const auto it = cell ? std::find(r.cells.begin(), r.cells.end(), *cell) : r.cells.end();
+  if (it != r.cells.end()) out.push_back(static_cast<std::size_t>(it - r.cells.begin()));
   return out;
 }
 
@@ -149,6 +154,26 @@ std::vector<double> carried_bounds(const RunResult& r, const ConfigRun& a, const
   return out;
 }
 
+// The declaration that judges a cell at each frame: of those the program makes for it, the first in
+// its order whose writer's mode (Tolerance::writer_mode) holds in the first run at that frame, else
+// the first that names no mode (the cell's one bound when no declaration names a mode).
+std::vector<const Tolerance*> judging(const RunResult& r, const ConfigRun& a, int cell, std::size_t frames) {
+  const std::vector<const Tolerance*> all = r.program->tolerances(cell);
+  const auto fallback = std::find_if(all.begin(), all.end(), [](const Tolerance* t) { return t->writer_mode.empty(); });
+  std::vector<const Tolerance*> out(frames, fallback == all.end() ? nullptr : *fallback);
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {  // the first in order wins: it is set last
+    const Tolerance& t = **it;
+    if (t.writer_mode.empty()) continue;
+    const std::vector<std::size_t> mode = columns_of(r, t.writer_mode);
+    if (mode.size() != 1) throw Error(fmt::format("{}'s tolerance names the mode {}, which the comparison does not record", t.cell, t.writer_mode));
+    for (std::size_t k = 0; k < frames; ++k) {
+      const double v = a.at(k, mode.front(), r.cells.size());
+      if (std::find(t.writer_modes.begin(), t.writer_modes.end(), v) != t.writer_modes.end()) out[k] = &t;
+    }
+  }
+  return out;
+}
+
 json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.compared_cells()[ia];
   const ConfigRun& b = r.compared_cells()[ib];
@@ -163,36 +188,53 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
     const common::CellSpec* spec = block.covering(r.cells[i]);
     const double lsb = spec ? spec->lsb() : 1.0;
     const auto named = tol.cells.find(r.cell_names[i]);
-    const Tolerance* declared = r.program->tolerance(r.cells[i]);
-    const double tol_lsb = exact                       ? 0.0
-                           : named != tol.cells.end() ? named->second
-                           : declared                 ? std::max({declared->lsb, declared->loop_lsb, tol.lsb})
-                                                      : tol.lsb;
     const bool scenario_bound = exact || named != tol.cells.end();
-    const std::vector<double> carried = scenario_bound ? std::vector<double>{} : carried_bounds(r, a, b, declared, frames);
-    const auto bound_at = [&](std::size_t k) { return tol_lsb * lsb + (carried.empty() ? 0.0 : carried[k]); };
+    // The routines' declarations judge unless the scenario names the cell or no float form is involved.
+    const std::vector<const Tolerance*> declared =
+        scenario_bound ? std::vector<const Tolerance*>(frames, nullptr) : judging(r, a, r.cells[i], frames);
+    const auto static_lsb = [&](const Tolerance* t) {
+      return exact ? 0.0 : named != tol.cells.end() ? named->second : t ? std::max({t->lsb, t->loop_lsb, tol.lsb}) : tol.lsb;
+    };
+    std::map<const Tolerance*, std::vector<double>> carried;
+    for (const Tolerance* t : declared)
+      if (t && !carried.count(t)) carried[t] = carried_bounds(r, a, b, t, frames);
+    const auto carried_at = [&](std::size_t k) {
+      const std::vector<double>& c = carried[declared[k]];
+      return c.empty() ? 0.0 : c[k];
+    };
+    const auto bound_at = [&](std::size_t k) { return static_lsb(declared[k]) * lsb + (declared[k] ? carried_at(k) : 0.0); };
     const auto signed_difference = [&](std::size_t k) { return cell_difference(a, b, spec, i, n, k); };
+    const auto beyond = [&](std::size_t k) { return std::fabs(signed_difference(k)) > bound_at(k); };
     Difference d = difference(frames, bound_at, signed_difference);
     if (exact && !d.first_beyond) {  // the same value in another pattern (-0 and +0) is a divergence too
       for (std::size_t k = 0; k < frames && !d.first_beyond; ++k)
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
     }
     const Exception* why = d.first_beyond ? explaining(r, a, *d.first_beyond, r.cells[i]) : nullptr;
-    const std::string_view open =
-        d.first_beyond && !why && lockstep && !exact && named == tol.cells.end() && declared ? declared->open_in_lockstep
-                                                                                              : std::string_view{};
-    const std::string_view shifted =
-        d.first_beyond && !why && open.empty() && !exact && named == tol.cells.end() && declared &&
-                !declared->transitions.empty() &&
-                within_transition(r, a, b, *declared, frames,
-                                  [&](std::size_t k) { return std::fabs(signed_difference(k)) > bound_at(k); })
-            ? declared->transition_why
-            : std::string_view{};
+    // A declaration's reason explains the frames beyond only when it holds for every one of them.
+    const Tolerance* first = d.first_beyond ? declared[*d.first_beyond] : nullptr;
+    bool all_open = lockstep && first, all_shifted = first != nullptr;
+    std::vector<const Tolerance*> checked;
+    for (std::size_t k = 0; first && k < frames; ++k) {
+      if (!beyond(k)) continue;
+      const Tolerance* t = declared[k];
+      all_open = all_open && t && !t->open_in_lockstep.empty();
+      if (all_shifted && std::find(checked.begin(), checked.end(), t) == checked.end()) {
+        checked.push_back(t);
+        all_shifted = t && !t->transitions.empty() &&
+                      within_transition(r, a, b, *t, frames, [&](std::size_t j) { return declared[j] == t && beyond(j); });
+      }
+    }
+    const std::string_view open = !why && all_open ? first->open_in_lockstep : std::string_view{};
+    const std::string_view shifted = !why && open.empty() && all_shifted ? first->transition_why : std::string_view{};
     const bool pass = !d.first_beyond || why || !open.empty() || !shifted.empty();
     if (!pass)
       failures.push_back(fmt::format("{} differs between {} and {} by {:.6g} {} ({:.3g} LSB) at {:.2f} s",
                                      r.cell_names[i], a.name, b.name, d.max_abs, spec ? spec->unit : "",
                                      d.max_abs / lsb, static_cast<double>(d.max_frame) * r.frame_s));
+    // The bound shown is the one judging the frame of the largest difference.
+    const Tolerance* shown = frames ? declared[d.max_frame] : nullptr;
+    const bool shown_carries = shown && !carried[shown].empty();
     out.push_back({{"a", a.name},
                    {"b", b.name},
                    {"kind", "cell"},
@@ -206,9 +248,9 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"rms_lsb", d.rms / lsb},
                    {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
-                   {"tolerance_lsb", tol_lsb},
-                   {"tolerance_why", !scenario_bound && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
-                   {"tolerance_carried", carried.empty() ? json(nullptr) : json(std::string(declared->carried_why))},
+                   {"tolerance_lsb", static_lsb(shown)},
+                   {"tolerance_why", shown ? json(std::string(why_of(*shown))) : json(nullptr)},
+                   {"tolerance_carried", shown_carries ? json(std::string(shown->carried_why)) : json(nullptr)},
                    {"pass", pass},
                    {"exception", why              ? json(std::string(why->why))
                                  : !open.empty()    ? json(std::string(open))

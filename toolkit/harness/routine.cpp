@@ -42,10 +42,16 @@ std::vector<int> Program::cells() const {
 }
 
 const Tolerance* Program::tolerance(int cell) const {
+  const std::vector<const Tolerance*> all = tolerances(cell);
+  return all.empty() ? nullptr : all.front();
+}
+
+std::vector<const Tolerance*> Program::tolerances(int cell) const {
+  std::vector<const Tolerance*> out;
   for (const RoutineSpec& r : routines)
     for (const Tolerance& t : r.tolerances)
-      if (find_cell(*block, t.cell) == cell) return &t;
-  return nullptr;
+      if (find_cell(*block, t.cell) == cell) out.push_back(&t);
+  return out;
 }
 
 }  // namespace sharp::harness

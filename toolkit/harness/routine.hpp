@@ -113,6 +113,12 @@ struct Tolerance {
   // sensitivities' derivation.
   std::vector<CarriedInput> carried = {};
   std::string_view carried_why = {};
+  // A cell several routines write, each in its own modes (IPHCOM: AP4DLT in 4D, RMLS in the lateral
+  // MLS mode): non-empty, this declaration judges the frames where the discrete `writer_mode` holds
+  // one of `writer_modes` in the first run (`sharp compare`); the first declaration naming no mode
+  // judges the others.
+  std::string_view writer_mode = {};
+  std::vector<double> writer_modes = {};
 };
 
 struct RoutineSpec {
@@ -166,6 +172,8 @@ struct Program {
   std::vector<int> cells() const;
   // The float-against-fixed tolerance a routine declares for the cell (by number), if one does.
   const Tolerance* tolerance(int cell) const;
+  // Every routine's declaration for the cell, in the program's order.
+  std::vector<const Tolerance*> tolerances(int cell) const;
 };
 
 }  // namespace sharp::harness
