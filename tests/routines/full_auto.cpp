@@ -10,6 +10,8 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -181,6 +183,19 @@ bool fails_on(const nlohmann::json& doc, const std::string& cell) {
   return false;
 }
 
+// Whether the lockstep comparison of an example's first `duration_s` fails on `cell`: with the program
+// as it is, and with one routine's float form replaced by a slip.
+std::pair<bool, bool> lockstep_fails_on(const std::string& example, double duration_s, std::string_view routine,
+                                        void (*slip)(FloatBlock), const std::string& cell) {
+  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/" + example);
+  s.mode = CompareMode::lockstep;
+  s.duration_s = duration_s;
+  harness::Program program = stoland::program();
+  for (RoutineSpec& r : program.routines)
+    if (r.name == routine) r.floating = slip;
+  return {fails_on(comparison_document(run(stoland::program(), s)), cell), fails_on(comparison_document(run(program, s)), cell)};
+}
+
 }  // namespace
 
 TEST_CASE("full auto from the Example 4 TACAN-region state lands in every form", "[full-auto]") {
@@ -198,28 +213,16 @@ TEST_CASE("full auto from the Example 5 MLS-region state lands on the runway in 
 // The derived closed-loop bounds stay tight enough to catch a slip in a float form: with AP4DLT's rate
 // term reversed the lockstep comparison of the MLS start fails on IPHCOM within seconds of FULL AUTO.
 TEST_CASE("a sign error in the float 4D lateral law fails the lockstep verdict", "[full-auto]") {
-  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-mls.toml");
-  s.mode = CompareMode::lockstep;
-  s.duration_s = 10;
-  harness::Program program = stoland::program();
-  for (RoutineSpec& r : program.routines)
-    if (r.name == "AP4DLT") r.floating = &reversed_rate_ap4dlt;
-  const nlohmann::json good = comparison_document(run(stoland::program(), s));
-  const nlohmann::json bad = comparison_document(run(program, s));
-  CHECK_FALSE(fails_on(good, "IPHCOM"));
-  CHECK(fails_on(bad, "IPHCOM"));
+  const auto [good, bad] = lockstep_fails_on("full-auto-mls.toml", 10, "AP4DLT", &reversed_rate_ap4dlt, "IPHCOM");
+  CHECK_FALSE(good);
+  CHECK(bad);
 }
 
 // G4DBEG's reference bank carries only what IVGNAV's difference explains (Tolerance::carried): with the
 // float form's bank the small-angle slip the lockstep comparison of the TACAN start fails on IG4PHR in
 // its first turn (from 29.8 s), where the right form passes.
 TEST_CASE("a slip in the float 4D guidance's reference bank fails the lockstep verdict", "[full-auto]") {
-  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-tacan.toml");
-  s.mode = CompareMode::lockstep;
-  s.duration_s = 45;
-  harness::Program program = stoland::program();
-  for (RoutineSpec& r : program.routines)
-    if (r.name == "G4DBEG") r.floating = &small_angle_bank_g4dbeg;
-  CHECK_FALSE(fails_on(comparison_document(run(stoland::program(), s)), "IG4PHR"));
-  CHECK(fails_on(comparison_document(run(program, s)), "IG4PHR"));
+  const auto [good, bad] = lockstep_fails_on("full-auto-tacan.toml", 45, "G4DBEG", &small_angle_bank_g4dbeg, "IG4PHR");
+  CHECK_FALSE(good);
+  CHECK(bad);
 }
