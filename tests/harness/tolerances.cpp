@@ -229,6 +229,11 @@ TEST_CASE("a cell's bound carries its inputs' differences at each frame", "[tole
     INFO(doc["verdict"].dump(1));
     CHECK(doc["verdict"]["pass"] == true);
     CHECK(cell_row(doc, "IG4PHR", "float", "fixed")["tolerance_carried"] == "the bank's V");
+    // How near the bound it came at its tightest frame: 0.91 of it, give or take the flight's own
+    // IVGNAV differences.
+    const double of_bound = cell_row(doc, "IG4PHR", "float", "fixed")["of_bound"];
+    CHECK(of_bound > 0.85);
+    CHECK(of_bound < 1);
   }
   SECTION("beyond it, or where the input agrees, it fails") {
     add_to_cell(follower, r, speed, 10, 20, 2.0);

@@ -27,6 +27,7 @@ bool uses_float(const Avionics& a) { return a.uses(Form::floating); }
 // What two histories of one quantity differ by.
 struct Difference {
   double max_abs = 0, rms = 0;
+  double of_bound = 0;  // the largest difference over the frame's bound (1: at it), where the bound is not 0
   std::size_t max_frame = 0;
   std::optional<std::size_t> first_beyond;
 };
@@ -44,7 +45,9 @@ Difference difference(std::size_t frames, Bound bound_at, At diff_at) {
       d.max_frame = k;
     }
     sum += e * e;
-    if (!d.first_beyond && m > bound_at(k)) d.first_beyond = k;
+    const double bound = bound_at(k);
+    if (bound > 0) d.of_bound = std::max(d.of_bound, m / bound);
+    if (!d.first_beyond && m > bound) d.first_beyond = k;
   }
   d.rms = frames ? std::sqrt(sum / static_cast<double>(frames)) : 0;
   return d;
@@ -251,6 +254,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"tolerance_lsb", static_lsb(shown)},
                    {"tolerance_why", shown ? json(std::string(why_of(*shown))) : json(nullptr)},
                    {"tolerance_carried", shown_carries ? json(std::string(shown->carried_why)) : json(nullptr)},
+                   {"of_bound", d.of_bound},
                    {"pass", pass},
                    {"exception", why              ? json(std::string(why->why))
                                  : !open.empty()    ? json(std::string(open))
