@@ -19,6 +19,7 @@ packages=(
   libsqlite3-dev           # the Monte Carlo campaign database (toolkit/montecarlo)
   openmpi-bin libopenmpi-dev  # MPI campaigns, mpirun -n K sharp montecarlo (toolkit/montecarlo/mpi.cpp)
   chromium-headless-shell  # tests/report: the HTML report is checked in a real browser
+  jq                       # scripts/trajectory-tolerances.sh reads sharp compare's JSON
 )
 
 install_missing() {
