@@ -66,8 +66,9 @@ constexpr double kSteepestBankDeg = 30;  // gnc-notes C6's phi_max, 25-30 deg: R
 constexpr double kDegPerRad = 180 / std::numbers::pi;
 constexpr std::string_view kCourseCarried =
     "on an arc the course is the entry's IWPCI plus the swept angle atan2 about the centre: d(course) <= "
-    "d(IWPCI) + (|d(position)| + |d(centre)|) / R per axis, R >= 90**2 / (g tan 30 deg) = 436 ft "
-    "(IVGNAV's slowest 90 ft/s, gnc-notes C6's steepest bank)";
+    "d(IWPCI) + (|d(position)| + |d(centre)|) / D per axis, D the distance from the centre (the radius less "
+    "the cross-track error) taken >= 90**2 / (g tan 30 deg) = 436 ft, a 30-deg bank's radius (gnc-notes C6's "
+    "steepest) at IVGNAV's slowest 90 ft/s";
 constexpr std::string_view kBankCarried =
     "atan(V**2 / g R): d(phi) = sin(2 phi) / V dV <= sin(60 deg) / 90 ft/s rad per ft/s of IVGNAV "
     "(C6's steepest bank, IVGNAV's slowest)";
