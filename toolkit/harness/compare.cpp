@@ -177,6 +177,32 @@ std::vector<const Tolerance*> judging(const RunResult& r, const ConfigRun& a, in
   return out;
 }
 
+// The reason the declarations give for a cell's frames beyond their bounds, when the declaration
+// judging each of them gives it: the open loop in lockstep (Tolerance::open_in_lockstep), else a
+// decision the forms take a few frames apart (Tolerance::transitions); empty when a frame is left
+// unexplained.
+template <class Beyond>
+std::string_view declared_reason(const RunResult& r, const ConfigRun& a, const ConfigRun& b,
+                                 const std::vector<const Tolerance*>& declared, std::size_t first_beyond,
+                                 bool lockstep, Beyond beyond) {
+  const Tolerance* first = declared[first_beyond];
+  if (!first) return {};
+  const std::size_t frames = declared.size();
+  bool all_open = lockstep, all_shifted = true;
+  std::vector<const Tolerance*> checked;
+  for (std::size_t k = first_beyond; k < frames; ++k) {
+    if (!beyond(k)) continue;
+    const Tolerance* t = declared[k];
+    all_open = all_open && t && !t->open_in_lockstep.empty();
+    if (all_shifted && std::find(checked.begin(), checked.end(), t) == checked.end()) {
+      checked.push_back(t);
+      all_shifted = t && !t->transitions.empty() &&
+                    within_transition(r, a, b, *t, frames, [&](std::size_t j) { return declared[j] == t && beyond(j); });
+    }
+  }
+  return all_open ? first->open_in_lockstep : all_shifted ? first->transition_why : std::string_view{};
+}
+
 json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.compared_cells()[ia];
   const ConfigRun& b = r.compared_cells()[ib];
@@ -214,23 +240,9 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
     }
     const Exception* why = d.first_beyond ? explaining(r, a, *d.first_beyond, r.cells[i]) : nullptr;
-    // A declaration's reason explains the frames beyond only when it holds for every one of them.
-    const Tolerance* first = d.first_beyond ? declared[*d.first_beyond] : nullptr;
-    bool all_open = lockstep && first, all_shifted = first != nullptr;
-    std::vector<const Tolerance*> checked;
-    for (std::size_t k = 0; first && k < frames; ++k) {
-      if (!beyond(k)) continue;
-      const Tolerance* t = declared[k];
-      all_open = all_open && t && !t->open_in_lockstep.empty();
-      if (all_shifted && std::find(checked.begin(), checked.end(), t) == checked.end()) {
-        checked.push_back(t);
-        all_shifted = t && !t->transitions.empty() &&
-                      within_transition(r, a, b, *t, frames, [&](std::size_t j) { return declared[j] == t && beyond(j); });
-      }
-    }
-    const std::string_view open = !why && all_open ? first->open_in_lockstep : std::string_view{};
-    const std::string_view shifted = !why && open.empty() && all_shifted ? first->transition_why : std::string_view{};
-    const bool pass = !d.first_beyond || why || !open.empty() || !shifted.empty();
+    const std::string_view reason =
+        d.first_beyond && !why ? declared_reason(r, a, b, declared, *d.first_beyond, lockstep, beyond) : std::string_view{};
+    const bool pass = !d.first_beyond || why || !reason.empty();
     if (!pass)
       failures.push_back(fmt::format("{} differs between {} and {} by {:.6g} {} ({:.3g} LSB) at {:.2f} s",
                                      r.cell_names[i], a.name, b.name, d.max_abs, spec ? spec->unit : "",
@@ -256,10 +268,7 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"tolerance_carried", shown_carries ? json(std::string(shown->carried_why)) : json(nullptr)},
                    {"of_bound", d.of_bound},
                    {"pass", pass},
-                   {"exception", why              ? json(std::string(why->why))
-                                 : !open.empty()    ? json(std::string(open))
-                                 : !shifted.empty() ? json(std::string(shifted))
-                                                    : json(nullptr)}});
+                   {"exception", why ? json(std::string(why->why)) : !reason.empty() ? json(std::string(reason)) : json(nullptr)}});
   }
   return out;
 }
