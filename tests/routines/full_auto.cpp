@@ -8,7 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
+#include <string_view>
+#include <utility>
 
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
@@ -19,6 +22,7 @@
 #include "avionics-fixed/stl.hpp"
 #include "avionics-float/ap4d.hpp"
 #include "avionics-float/block.hpp"
+#include "avionics-float/g4dbeg.hpp"
 #include "harness/compare.hpp"
 #include "harness/run.hpp"
 #include "harness/scenario.hpp"
@@ -150,6 +154,10 @@ void lands(const std::string& example, Bounds bounds) {
       ++exact;
     }
   CHECK(exact == r.cells.size());
+  // The three-way verdict: every lockstep cell within its bound or explained, the trajectories in the
+  // air within the example's measured [tolerance] trajectory (docs/harness.md, "Trajectory tolerances").
+  INFO(doc["verdict"]["failures"].dump(1));
+  CHECK(doc["verdict"]["pass"] == true);
 }
 
 // AP4DLT's float form with the cross-track rate's sign reversed, as a slip would write it: the command
@@ -159,6 +167,33 @@ void reversed_rate_ap4dlt(FloatBlock c) {
   if (at(c, cell::IRMODE) != avionics_fixed::fourd::kFullAuto || at(c, cell::IAPEN) == 0) return;
   const double rate_term = at(c, cell::IKG4YD) * avionics_float::limited(at(c, cell::IG4EYD), 200.0);
   at(c, cell::IPHCOM) = avionics_float::limited(at(c, cell::IPHCOM) + 2 * rate_term, at(c, cell::IPHHDL));
+}
+
+// G4DBEG's float form taking V**2 / g R for the reference bank itself, the small-angle slip (tan phi for
+// phi: 0.85 deg more at 20 deg of bank).
+void small_angle_bank_g4dbeg(FloatBlock c) {
+  avionics_float::g4dbeg(c);
+  if (at(c, cell::IG4PHR) == 0) return;
+  at(c, cell::IG4PHR) = std::tan(at(c, cell::IG4PHR) * std::numbers::pi / 180) * 180 / std::numbers::pi;
+}
+
+bool fails_on(const nlohmann::json& doc, const std::string& cell) {
+  for (const auto& f : doc["verdict"]["failures"])
+    if (f.get<std::string>().rfind(cell + " differs between fixed and float", 0) == 0) return true;
+  return false;
+}
+
+// Whether the lockstep comparison of an example's first `duration_s` fails on `cell`: with the program
+// as it is, and with one routine's float form replaced by a slip.
+std::pair<bool, bool> lockstep_fails_on(const std::string& example, double duration_s, std::string_view routine,
+                                        void (*slip)(FloatBlock), const std::string& cell) {
+  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/" + example);
+  s.mode = CompareMode::lockstep;
+  s.duration_s = duration_s;
+  harness::Program program = stoland::program();
+  for (RoutineSpec& r : program.routines)
+    if (r.name == routine) r.floating = slip;
+  return {fails_on(comparison_document(run(stoland::program(), s)), cell), fails_on(comparison_document(run(program, s)), cell)};
 }
 
 }  // namespace
@@ -178,19 +213,16 @@ TEST_CASE("full auto from the Example 5 MLS-region state lands on the runway in 
 // The derived closed-loop bounds stay tight enough to catch a slip in a float form: with AP4DLT's rate
 // term reversed the lockstep comparison of the MLS start fails on IPHCOM within seconds of FULL AUTO.
 TEST_CASE("a sign error in the float 4D lateral law fails the lockstep verdict", "[full-auto]") {
-  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-mls.toml");
-  s.mode = CompareMode::lockstep;
-  s.duration_s = 10;
-  harness::Program program = stoland::program();
-  for (RoutineSpec& r : program.routines)
-    if (r.name == "AP4DLT") r.floating = &reversed_rate_ap4dlt;
-  const nlohmann::json good = comparison_document(run(stoland::program(), s));
-  const nlohmann::json bad = comparison_document(run(program, s));
-  const auto fails_on = [](const nlohmann::json& doc, const std::string& cell) {
-    for (const auto& f : doc["verdict"]["failures"])
-      if (f.get<std::string>().rfind(cell + " differs between fixed and float", 0) == 0) return true;
-    return false;
-  };
-  CHECK_FALSE(fails_on(good, "IPHCOM"));
-  CHECK(fails_on(bad, "IPHCOM"));
+  const auto [good, bad] = lockstep_fails_on("full-auto-mls.toml", 10, "AP4DLT", &reversed_rate_ap4dlt, "IPHCOM");
+  CHECK_FALSE(good);
+  CHECK(bad);
+}
+
+// G4DBEG's reference bank carries only what IVGNAV's difference explains (Tolerance::carried): with the
+// float form's bank the small-angle slip the lockstep comparison of the TACAN start fails on IG4PHR in
+// its first turn (from 29.8 s), where the right form passes.
+TEST_CASE("a slip in the float 4D guidance's reference bank fails the lockstep verdict", "[full-auto]") {
+  const auto [good, bad] = lockstep_fails_on("full-auto-tacan.toml", 45, "G4DBEG", &small_angle_bank_g4dbeg, "IG4PHR");
+  CHECK_FALSE(good);
+  CHECK(bad);
 }

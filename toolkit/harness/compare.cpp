@@ -12,6 +12,7 @@
 #include "aircraft/units.hpp"
 #include "common/common_block.hpp"
 #include "harness/cells.hpp"
+#include "support/error.hpp"
 
 namespace sharp::harness {
 
@@ -26,12 +27,14 @@ bool uses_float(const Avionics& a) { return a.uses(Form::floating); }
 // What two histories of one quantity differ by.
 struct Difference {
   double max_abs = 0, rms = 0;
+  double of_bound = 0;  // the largest difference over the frame's bound (1: at it), where the bound is not 0
   std::size_t max_frame = 0;
   std::optional<std::size_t> first_beyond;
 };
 
-template <class At>
-Difference difference(std::size_t frames, double tolerance, At diff_at) {
+// `bound_at(k)`: the tolerance at frame k.
+template <class Bound, class At>
+Difference difference(std::size_t frames, Bound bound_at, At diff_at) {
   Difference d;
   double sum = 0;
   for (std::size_t k = 0; k < frames; ++k) {
@@ -42,7 +45,9 @@ Difference difference(std::size_t frames, double tolerance, At diff_at) {
       d.max_frame = k;
     }
     sum += e * e;
-    if (!d.first_beyond && m > tolerance) d.first_beyond = k;
+    const double bound = bound_at(k);
+    if (bound > 0) d.of_bound = std::max(d.of_bound, m / bound);
+    if (!d.first_beyond && m > bound) d.first_beyond = k;
   }
   d.rms = frames ? std::sqrt(sum / static_cast<double>(frames)) : 0;
   return d;
@@ -105,6 +110,99 @@ bool within_transition(const RunResult& r, const ConfigRun& a, const ConfigRun& 
 
 std::string_view why_of(const Tolerance& t) { return t.loop_lsb > t.lsb ? t.loop_why : t.why; }
 
+// Two runs' values of column i at frame k, a - b; an angle in degrees the short way round: a heading
+// of 359.9 against 0.1 (IPSIA is 0..360) is 0.2 deg apart, and no two forms' angles differ by half a
+// turn within any tolerance.
+double cell_difference(const ConfigRun& a, const ConfigRun& b, const common::CellSpec* spec, std::size_t i,
+                       std::size_t columns, std::size_t k) {
+  const double e = a.at(k, i, columns) - b.at(k, i, columns);
+  return spec && spec->unit == "deg" ? std::remainder(e, 360.0) : e;
+}
+
+// The columns of a cell a declaration names: each element NAME(i) of an array, or the cell (by its
+// name, an alias or ARRAY(i)).
+std::vector<std::size_t> columns_of(const RunResult& r, std::string_view name) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < r.cell_names.size(); ++i) {
+    const std::string_view n = r.cell_names[i];
+    if (n.size() > name.size() && n.starts_with(name) && n[name.size()] == '(') out.push_back(i);
+  }
+  if (!out.empty()) return out;
+  const std::optional<int> cell = find_cell(*r.program->block, name);
+  const auto it = cell ? std::find(r.cells.begin(), r.cells.end(), *cell) : r.cells.end();
+  if (it != r.cells.end()) out.push_back(static_cast<std::size_t>(it - r.cells.begin()));
+  return out;
+}
+
+// What a declared tolerance's carried inputs add to the cell's bound at each frame (physical units):
+// each input's gain times its largest difference between the two runs there (Tolerance::carried).
+std::vector<double> carried_bounds(const RunResult& r, const ConfigRun& a, const ConfigRun& b, const Tolerance* t,
+                                   std::size_t frames) {
+  if (!t || t->carried.empty()) return {};
+  std::vector<double> out(frames, 0.0);
+  const std::size_t n = r.cells.size();
+  for (const CarriedInput& input : t->carried) {
+    const std::vector<std::size_t> columns = columns_of(r, input.cell);
+    const std::vector<std::size_t> times = input.times.empty() ? std::vector<std::size_t>{} : columns_of(r, input.times);
+    if (columns.empty() || (!input.times.empty() && times.size() != 1))
+      throw Error(fmt::format("{}'s tolerance carries {} (times {}), which the comparison does not record", t->cell,
+                              input.cell, input.times.empty() ? "1" : input.times));
+    for (std::size_t k = 0; k < frames; ++k) {
+      double largest = 0;
+      for (std::size_t j : columns)
+        largest = std::max(largest, std::fabs(cell_difference(a, b, r.program->block->covering(r.cells[j]), j, n, k)));
+      out[k] += input.gain * (times.empty() ? 1.0 : std::fabs(a.at(k, times.front(), n))) * largest;
+    }
+  }
+  return out;
+}
+
+// The declaration that judges a cell at each frame: of those the program makes for it, the first in
+// its order whose writer's mode (Tolerance::writer_mode) holds in the first run at that frame, else
+// the first that names no mode (the cell's one bound when no declaration names a mode).
+std::vector<const Tolerance*> judging(const RunResult& r, const ConfigRun& a, int cell, std::size_t frames) {
+  const std::vector<const Tolerance*> all = r.program->tolerances(cell);
+  const auto fallback = std::find_if(all.begin(), all.end(), [](const Tolerance* t) { return t->writer_mode.empty(); });
+  std::vector<const Tolerance*> out(frames, fallback == all.end() ? nullptr : *fallback);
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {  // the first in order wins: it is set last
+    const Tolerance& t = **it;
+    if (t.writer_mode.empty()) continue;
+    const std::vector<std::size_t> mode = columns_of(r, t.writer_mode);
+    if (mode.size() != 1) throw Error(fmt::format("{}'s tolerance names the mode {}, which the comparison does not record", t.cell, t.writer_mode));
+    for (std::size_t k = 0; k < frames; ++k) {
+      const double v = a.at(k, mode.front(), r.cells.size());
+      if (std::find(t.writer_modes.begin(), t.writer_modes.end(), v) != t.writer_modes.end()) out[k] = &t;
+    }
+  }
+  return out;
+}
+
+// The reason the declarations give for a cell's frames beyond their bounds, when the declaration
+// judging each of them gives it: the open loop in lockstep (Tolerance::open_in_lockstep), else a
+// decision the forms take a few frames apart (Tolerance::transitions); empty when a frame is left
+// unexplained.
+template <class Beyond>
+std::string_view declared_reason(const RunResult& r, const ConfigRun& a, const ConfigRun& b,
+                                 const std::vector<const Tolerance*>& declared, std::size_t first_beyond,
+                                 bool lockstep, Beyond beyond) {
+  const Tolerance* first = declared[first_beyond];
+  if (!first) return {};
+  const std::size_t frames = declared.size();
+  bool all_open = lockstep, all_shifted = true;
+  std::vector<const Tolerance*> checked;
+  for (std::size_t k = first_beyond; k < frames; ++k) {
+    if (!beyond(k)) continue;
+    const Tolerance* t = declared[k];
+    all_open = all_open && t && !t->open_in_lockstep.empty();
+    if (all_shifted && std::find(checked.begin(), checked.end(), t) == checked.end()) {
+      checked.push_back(t);
+      all_shifted = t && !t->transitions.empty() &&
+                    within_transition(r, a, b, *t, frames, [&](std::size_t j) { return declared[j] == t && beyond(j); });
+    }
+  }
+  return all_open ? first->open_in_lockstep : all_shifted ? first->transition_why : std::string_view{};
+}
+
 json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.compared_cells()[ia];
   const ConfigRun& b = r.compared_cells()[ib];
@@ -119,40 +217,39 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
     const common::CellSpec* spec = block.covering(r.cells[i]);
     const double lsb = spec ? spec->lsb() : 1.0;
     const auto named = tol.cells.find(r.cell_names[i]);
-    const Tolerance* declared = r.program->tolerance(r.cells[i]);
-    const double tol_lsb = exact                       ? 0.0
-                           : named != tol.cells.end() ? named->second
-                           : declared                 ? std::max({declared->lsb, declared->loop_lsb, tol.lsb})
-                                                      : tol.lsb;
-    // An angle in degrees differs the short way round: a heading of 359.9 against 0.1 (IPSIA is 0..360)
-    // is 0.2 deg apart, and no two forms' angles differ by half a turn within any tolerance.
-    const bool angle = spec && spec->unit == "deg";
-    const auto signed_difference = [&](std::size_t k) {
-      const double e = a.at(k, i, n) - b.at(k, i, n);
-      return angle ? std::remainder(e, 360.0) : e;
+    const bool scenario_bound = exact || named != tol.cells.end();
+    // The routines' declarations judge unless the scenario names the cell or no float form is involved.
+    const std::vector<const Tolerance*> declared =
+        scenario_bound ? std::vector<const Tolerance*>(frames, nullptr) : judging(r, a, r.cells[i], frames);
+    const auto static_lsb = [&](const Tolerance* t) {
+      return exact ? 0.0 : named != tol.cells.end() ? named->second : t ? std::max({t->lsb, t->loop_lsb, tol.lsb}) : tol.lsb;
     };
-    const auto cell_difference = [&](std::size_t k) { return std::fabs(signed_difference(k)); };
-    Difference d = difference(frames, tol_lsb * lsb, signed_difference);
+    std::map<const Tolerance*, std::vector<double>> carried;
+    for (const Tolerance* t : declared)
+      if (t && !carried.count(t)) carried[t] = carried_bounds(r, a, b, t, frames);
+    const auto carried_at = [&](std::size_t k) {
+      const std::vector<double>& c = carried[declared[k]];
+      return c.empty() ? 0.0 : c[k];
+    };
+    const auto bound_at = [&](std::size_t k) { return static_lsb(declared[k]) * lsb + (declared[k] ? carried_at(k) : 0.0); };
+    const auto signed_difference = [&](std::size_t k) { return cell_difference(a, b, spec, i, n, k); };
+    const auto beyond = [&](std::size_t k) { return std::fabs(signed_difference(k)) > bound_at(k); };
+    Difference d = difference(frames, bound_at, signed_difference);
     if (exact && !d.first_beyond) {  // the same value in another pattern (-0 and +0) is a divergence too
       for (std::size_t k = 0; k < frames && !d.first_beyond; ++k)
         if (a.bits[k * n + i] != b.bits[k * n + i]) d.first_beyond = k;
     }
     const Exception* why = d.first_beyond ? explaining(r, a, *d.first_beyond, r.cells[i]) : nullptr;
-    const std::string_view open =
-        d.first_beyond && !why && lockstep && !exact && named == tol.cells.end() && declared ? declared->open_in_lockstep
-                                                                                              : std::string_view{};
-    const std::string_view shifted =
-        d.first_beyond && !why && open.empty() && !exact && named == tol.cells.end() && declared &&
-                !declared->transitions.empty() &&
-                within_transition(r, a, b, *declared, frames,
-                                  [&](std::size_t k) { return cell_difference(k) > tol_lsb * lsb; })
-            ? declared->transition_why
-            : std::string_view{};
-    const bool pass = !d.first_beyond || why || !open.empty() || !shifted.empty();
+    const std::string_view reason =
+        d.first_beyond && !why ? declared_reason(r, a, b, declared, *d.first_beyond, lockstep, beyond) : std::string_view{};
+    const bool pass = !d.first_beyond || why || !reason.empty();
     if (!pass)
       failures.push_back(fmt::format("{} differs between {} and {} by {:.6g} {} ({:.3g} LSB) at {:.2f} s",
                                      r.cell_names[i], a.name, b.name, d.max_abs, spec ? spec->unit : "",
                                      d.max_abs / lsb, static_cast<double>(d.max_frame) * r.frame_s));
+    // The bound shown is the one judging the frame of the largest difference.
+    const Tolerance* shown = frames ? declared[d.max_frame] : nullptr;
+    const bool shown_carries = shown && !carried[shown].empty();
     out.push_back({{"a", a.name},
                    {"b", b.name},
                    {"kind", "cell"},
@@ -166,29 +263,40 @@ json cell_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& f
                    {"rms_lsb", d.rms / lsb},
                    {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
-                   {"tolerance_lsb", tol_lsb},
-                   {"tolerance_why", !exact && named == tol.cells.end() && declared ? json(std::string(why_of(*declared))) : json(nullptr)},
+                   {"tolerance_lsb", static_lsb(shown)},
+                   {"tolerance_why", shown ? json(std::string(why_of(*shown))) : json(nullptr)},
+                   {"tolerance_carried", shown_carries ? json(std::string(shown->carried_why)) : json(nullptr)},
+                   {"of_bound", d.of_bound},
                    {"pass", pass},
-                   {"exception", why              ? json(std::string(why->why))
-                                 : !open.empty()    ? json(std::string(open))
-                                 : !shifted.empty() ? json(std::string(shifted))
-                                                    : json(nullptr)}});
+                   {"exception", why ? json(std::string(why->why)) : !reason.empty() ? json(std::string(reason)) : json(nullptr)}});
   }
   return out;
 }
 
+// The frames a flight spends in the air: up to its first wheel contact (any strut's, the nose wheel's
+// often seconds before the mains'), or all of them.
+std::size_t airborne_frames(const RunResult& r, const ConfigRun& c) {
+  if (!c.first_contact.occurred) return c.frames;
+  return std::min(c.frames, static_cast<std::size_t>(std::max(0.0, std::ceil(c.first_contact.time_s / r.frame_s))));
+}
+
+// Between forms with float the trajectories are judged in the air, up to the first wheel contact of
+// either flight: from there one aircraft meets the runway a frame or more before the other (the impact's
+// pitch rate and the elevator's answer to it, then the roll-out's heading and position), which the
+// touchdowns' comparison judges. Between forms without float, the whole run to the bit.
 json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, json& failures) {
   const ConfigRun& a = r.configs[ia];
   const ConfigRun& b = r.configs[ib];
   const bool exact = !uses_float(*a.avionics) && !uses_float(*b.avionics);
-  const std::size_t frames = std::min(a.frames, b.frames);
+  const std::size_t frames =
+      exact ? std::min(a.frames, b.frames) : std::min({a.frames, b.frames, airborne_frames(r, a), airborne_frames(r, b)});
   const std::size_t n = kTrajectory.size();
   json out = json::array();
   for (std::size_t v = 0; v < n; ++v) {
     const TrajectoryVariable& var = kTrajectory[v];
     const auto named = r.scenario->tolerances.trajectory.find(var.name);
     const double tol = exact ? 0.0 : (named != r.scenario->tolerances.trajectory.end() ? named->second : var.tolerance);
-    const Difference d = difference(frames, tol, [&](std::size_t k) {
+    const Difference d = difference(frames, [&](std::size_t) { return tol; }, [&](std::size_t k) {
       return a.trajectory[k * n + v] - b.trajectory[k * n + v];
     });
     const bool pass = !d.first_beyond;
@@ -203,6 +311,7 @@ json trajectory_divergence(const RunResult& r, std::size_t ia, std::size_t ib, j
                    {"rms", d.rms},
                    {"time_of_max_s", static_cast<double>(d.max_frame) * r.frame_s},
                    {"tolerance", tol},
+                   {"judged_until_s", static_cast<double>(frames) * r.frame_s},
                    {"first_beyond_s", number_or_null(time_of(r, d.first_beyond))},
                    {"pass", pass}});
   }
