@@ -26,6 +26,7 @@
 #include "avionics-fixed/roll.hpp"
 #include "avionics-fixed/stl.hpp"
 #include "common/common_block.hpp"
+#include "harness/cells.hpp"
 #include "avionics-fixed/stored_trajectory.hpp"
 #include "avionics-float/clock.hpp"
 #include "avionics-float/engage.hpp"
@@ -380,6 +381,11 @@ harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell) {
 void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why) {
   harness::Tolerance& t = declared(r, cell);
   t.loop_lsb = lsb, t.loop_why = why;
+}
+
+double cell_lsb(std::string_view cell) {
+  const common::CommonBlock& block = stl::table();
+  return block.covering(*harness::find_cell(block, cell))->lsb();
 }
 
 std::vector<std::pair<int, double>> block_data() {

@@ -124,11 +124,6 @@ double block_value(const std::vector<std::pair<int, double>>& block_data, int ce
   throw Error(fmt::format("the 4D BLOCK DATA has no cell {}", cell));
 }
 
-double lsb_of(std::string_view cell) {
-  const common::CommonBlock& block = stl::table();
-  return block.covering(*harness::find_cell(block, cell))->lsb();
-}
-
 constexpr std::string_view kCrossRateLoop =
     "one call's, plus COMFIL's closed-loop bound on the velocities it rotates (|dV| <= sqrt 2 times the larger "
     "axis's) and G4DBEG's on the course (V dpsi at the inputs' 250 ft/s)";
@@ -171,11 +166,11 @@ namespace {
 void carry_downstream(harness::Program& p, const harness::Tolerance& bank, const harness::Tolerance& speed) {
   harness::RoutineSpec& rolatt = registered(p, "ROLATT");
   set_loop(rolatt, "IPHCMR", in_counts(bank, "IPHCMR"), kRollFollower);
-  set_loop(rolatt, "IDPHCM", std::ceil(2 * kRollRateLimitDegPerS * kFrameS / lsb_of("IDPHCM")), kRollStep);
+  set_loop(rolatt, "IDPHCM", std::ceil(2 * kRollRateLimitDegPerS * kFrameS / cell_lsb("IDPHCM")), kRollStep);
   harness::RoutineSpec& tass = registered(p, "TASS");
   for (std::string_view cell : {"IASPSP", "IVCERR"}) set_loop(tass, cell, in_counts(speed, cell), kSpeedReference);
   // IASREF = IZC(18) and its step IDZC(18) are counts of the reference at 100 per kt (TASS's registration).
-  const double reference = std::ceil(std::max(speed.lsb, speed.loop_lsb) * lsb_of("IASDSP") * kReferenceCountsPerKt);
+  const double reference = std::ceil(std::max(speed.lsb, speed.loop_lsb) * cell_lsb("IASDSP") * kReferenceCountsPerKt);
   set_loop(tass, "IASREF", reference, kSpeedReference);
   set_loop(tass, "IDZC(18)", 2 * reference, kSpeedStep);
   declared(tass, "IATRC").open_in_lockstep = kOpenInLockstep;
@@ -196,14 +191,14 @@ void derive_loop_tolerances(harness::Program& p) {
   const double velocity = std::max(in_counts(tolerance(comfil, "IXDNAV"), "IG4EYD"),
                                    in_counts(tolerance(comfil, "IYDNAV"), "IG4EYD"));
   const double course_rad = std::max(tolerance(*g4dbeg, "IG4PSR").lsb, tolerance(*g4dbeg, "IG4PSR").loop_lsb) *
-                            lsb_of("IG4PSR") * std::numbers::pi / 180;
-  rate.loop_lsb = rate.lsb + std::ceil(std::numbers::sqrt2 * velocity) + std::ceil(kFastestFps * course_rad / lsb_of("IG4EYD"));
+                            cell_lsb("IG4PSR") * std::numbers::pi / 180;
+  rate.loop_lsb = rate.lsb + std::ceil(std::numbers::sqrt2 * velocity) + std::ceil(kFastestFps * course_rad / cell_lsb("IG4EYD"));
   rate.loop_why = kCrossRateLoop;
   harness::Tolerance& bank = declared(*ap4dlt, "IPHCOM");
-  const double cross_ft = std::max(tolerance(*g4dbeg, "IG4EY").lsb, tolerance(*g4dbeg, "IG4EY").loop_lsb) * lsb_of("IG4EY");
+  const double cross_ft = std::max(tolerance(*g4dbeg, "IG4EY").lsb, tolerance(*g4dbeg, "IG4EY").loop_lsb) * cell_lsb("IG4EY");
   bank.loop_lsb = bank.lsb + in_counts(tolerance(*g4dbeg, "IG4PHR"), "IPHCOM") +
-                  std::ceil(block_value(gains, cell::IKG4Y.number) * cross_ft / lsb_of("IPHCOM")) +
-                  std::ceil(block_value(gains, cell::IKG4YD.number) * rate.loop_lsb * lsb_of("IG4EYD") / lsb_of("IPHCOM"));
+                  std::ceil(block_value(gains, cell::IKG4Y.number) * cross_ft / cell_lsb("IPHCOM")) +
+                  std::ceil(block_value(gains, cell::IKG4YD.number) * rate.loop_lsb * cell_lsb("IG4EYD") / cell_lsb("IPHCOM"));
   bank.loop_why = kBankLoop;
   bank.transitions = {"IG4ARC", "IRMODE"}, bank.transition_frames = kTurnEntryFrames, bank.transition_why = kTurnEntry;
   harness::Tolerance& reference = declared(*g4dbeg, "IG4PHR");

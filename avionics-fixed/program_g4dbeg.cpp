@@ -114,9 +114,7 @@ const harness::Tolerance& tolerance(const harness::RoutineSpec& r, std::string_v
 }
 
 double in_counts(const harness::Tolerance& from, std::string_view cell) {
-  const common::CommonBlock& block = stl::table();
-  const double physical = std::max(from.lsb, from.loop_lsb) * block.covering(*harness::find_cell(block, from.cell))->lsb();
-  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
+  return std::ceil(std::max(from.lsb, from.loop_lsb) * cell_lsb(from.cell) / cell_lsb(cell));
 }
 
 harness::RoutineSpec g4dbeg_routine() {
@@ -164,7 +162,7 @@ void derive_loop_tolerances(harness::RoutineSpec& g4dbeg, const harness::Routine
   add_loop(g4dbeg, "IG4VC", std::ceil(along * static_cast<double>(fx::g4::kSpeedGain.value) / 65536.0), kSpeedLoop);
   const double along_ft = along * stl::table().covering(cell::IG4DS.number)->lsb();
   for (std::string_view cell : {"IG4DT", "IG4ETA", "IG4ETL"})
-    add_loop(g4dbeg, cell, std::ceil(along_ft / kSlowestFps / stl::table().covering(*harness::find_cell(stl::table(), cell))->lsb()),
+    add_loop(g4dbeg, cell, std::ceil(along_ft / kSlowestFps / cell_lsb(cell)),
              kTimeLoop);
 }
 

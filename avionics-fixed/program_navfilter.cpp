@@ -191,8 +191,7 @@ double fix_difference_ft(const std::vector<harness::RoutineSpec>& area, std::str
   for (const harness::RoutineSpec& r : area)
     for (const harness::Tolerance& t : r.tolerances)
       if (t.cell == cell) lsb = std::max(lsb, t.lsb);
-  const common::CommonBlock& block = stl::table();
-  return lsb * block.covering(*harness::find_cell(block, cell))->lsb();
+  return lsb * cell_lsb(cell);
 }
 
 struct Source {
@@ -214,10 +213,7 @@ PeakGains carried(const std::vector<harness::RoutineSpec>& area, std::span<const
   return worst;
 }
 
-double counts(std::string_view cell, double physical) {
-  const common::CommonBlock& block = stl::table();
-  return std::ceil(physical / block.covering(*harness::find_cell(block, cell))->lsb());
-}
+double counts(std::string_view cell, double physical) { return std::ceil(physical / cell_lsb(cell)); }
 
 harness::RoutineSpec& find(std::vector<harness::RoutineSpec>& area, std::string_view name) {
   for (harness::RoutineSpec& r : area)

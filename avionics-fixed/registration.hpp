@@ -33,6 +33,8 @@ harness::RoutineSpec spec(std::string_view name, std::string_view description,
 harness::RoutineSpec& registered(harness::Program& p, std::string_view name);
 harness::Tolerance& declared(harness::RoutineSpec& r, std::string_view cell);
 void set_loop(harness::RoutineSpec& r, std::string_view cell, double lsb, std::string_view why);
+// One count of an STL cell (a name, alias or ARRAY(i)) in its physical unit: the bounds' conversions.
+double cell_lsb(std::string_view cell);
 
 // One area of the autopilot (docs/autopilot.md): its routines, the names of those STLEXC calls in
 // the order it calls them, and the BLOCK DATA of its gains (cell number -> value in physical units).
