@@ -14,7 +14,8 @@
 //           IHDGS = -IVGND IGSREF/20626 (the path's sink) - IKGSC2 IGSDEV/1000; below, held (the
 //           descent rate memorised, gnc-notes A4). At IHCG + IZ <= IHFLAR, IEXFLR: APEXEC engages 17.
 //   FLARE   every frame IFLRCM = -IKFLAR LIMIT(IHCG + IZ - IHFLOF, 250 ft)/1000: the exponential to
-//           the asymptote h_0 below the wheels; engaged, the h-dot law on it.
+//           the asymptote h_0 below the wheels; engaged, the h-dot law on it, its reference IFLTHR
+//           plus the pitch feed-forward IFLFFC = LIMIT(IFLFFC + IFLFFR, IFLFF) (0 while not engaged).
 
 #include "avionics-fixed/conventions.hpp"
 #include "avionics-fixed/limit.hpp"
@@ -165,11 +166,14 @@ void flare(fixed::CellBlock stl) {
                                                                         1000_c);
   auto IFLTHR = fixed::bind<P>(cell::IFLTHR, stl);
   auto IFLINT = fixed::bind<P>(cell::IFLINT, stl);
+  auto IFLFFC = fixed::bind<P>(cell::IFLFFC, stl);
   if (!vertical::engaged<P, mode::kFlare>(stl)) {
     approach::synchronise<P>(stl, IFLRCM.read(), IFLTHR, IFLINT);
+    IFLFFC = 0_c;
     return;
   }
-  approach::rate_law<P>(stl, IFLRCM.read(), IFLTHR.read(), IFLINT);
+  IFLFFC = limited(IFLFFC + fixed::bind<P>(cell::IFLFFR, stl), fixed::bind<P>(cell::IFLFF, stl).read());
+  approach::rate_law<P>(stl, IFLRCM.read(), IFLTHR + IFLFFC, IFLINT);
 }
 
 SHARP_NEWFI_EXTERN(pamls);

@@ -74,10 +74,12 @@ harness::RoutineSpec flare() {
   r.inputs = rate_law_inputs();
   const std::vector<CellRange> more = {cells(cell::IPMODE, 16, 18), cells(cell::IHCG, -20, 400),
                                        cells(cell::IZ, -10, 0),     cells(cell::IHFLOF, -20, 0),
-                                       cells(cell::IKFLAR, 0, 1)};
+                                       cells(cell::IKFLAR, 0, 1),   cells(cell::IFLFF, 0, 5),
+                                       cells(cell::IFLFFR, 0, 0.5)};
   r.inputs.insert(r.inputs.end(), more.begin(), more.end());
   r.outputs = {cells(cell::IFLRCM)};
-  r.state = {cells(cell::ITHCOM, -20, 20), cells(cell::IFLTHR, -20, 20), cells(cell::IFLINT, -10, 10)};
+  r.state = {cells(cell::ITHCOM, -20, 20), cells(cell::IFLTHR, -20, 20), cells(cell::IFLINT, -10, 10),
+             cells(cell::IFLFFC, 0, 5)};
   r.tolerances = {{"IFLRCM", 1, kFlareRate}};
   for (std::string_view c : {"ITHCOM", "IFLTHR", "IFLINT"}) r.tolerances.push_back({c, kDriftLsb, kDrift, 0, {}, kOpenInLockstep});
   return r;
@@ -98,6 +100,9 @@ std::vector<std::pair<int, double>> approach_block_data() {
       {cell::IKFLAR.number, 0.25},   // 1/s
       {cell::IHFLOF.number, -8.0},   // ft
       {cell::IHFLAR.number, 41.0},   // ft of wheel height: tau x 12.2 ft/s + h_0
+      // THE PITCH FEED-FORWARD: 2 DEG RAMPED OVER 1 S (GNC-NOTES C9)
+      {cell::IFLFF.number, 2.0},     // deg
+      {cell::IFLFFR.number, 0.1},    // deg per frame
   };
 }
 

@@ -85,11 +85,14 @@ void pamls(FloatBlock c) {
 void flare(FloatBlock c) {
   const double above = limited(wheel_height(c) - at(c, cell::IHFLOF), kFlareHeightLimitFt);
   at(c, cell::IFLRCM) = -above * at(c, cell::IKFLAR);
+  double& feed_forward = at(c, cell::IFLFFC);
   if (!engaged(c, kFlare)) {
     synchronise(c, at(c, cell::IFLRCM), at(c, cell::IFLTHR), at(c, cell::IFLINT));
+    feed_forward = 0;
     return;
   }
-  rate_law(c, at(c, cell::IFLRCM), at(c, cell::IFLTHR), at(c, cell::IFLINT));
+  feed_forward = limited(feed_forward + at(c, cell::IFLFFR), at(c, cell::IFLFF));
+  rate_law(c, at(c, cell::IFLRCM), at(c, cell::IFLTHR) + feed_forward, at(c, cell::IFLINT));
 }
 
 }  // namespace sharp::avionics_float

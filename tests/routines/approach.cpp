@@ -94,6 +94,25 @@ TEST_CASE("glide slope and flare from 632 ft in the STOLAND wind land in the zon
     CHECK(c.touchdown.sink_rate_fps > 0);
     CHECK(c.touchdown.sink_rate_fps < kSinkLimitFps);
     CHECK(c.touchdown.time_s > static_cast<double>(flare) * r.frame_s);
+    // The nose wheel meets the runway first (the flare ends nose-low), below 5 ft/s too.
+    REQUIRE(c.first_contact.occurred);
+    CHECK(c.first_contact.x_ft >= kZoneStartFt);
+    CHECK(c.first_contact.sink_rate_fps < kSinkLimitFps);
+  }
+}
+
+// gnc-notes C9's pitch feed-forward: IFLFFC rises IFLFFR (0.1 deg) a frame from the flare's first
+// frame to IFLFF (2 deg) and holds there; before the flare it is 0.
+TEST_CASE("the flare's pitch feed-forward ramps 2 deg over its first second, in every form", "[approach]") {
+  const RunResult r = run(stoland::program(), glideslope_flare());
+  const std::size_t n = r.cells.size(), ramp = column(r, cell::IFLFFC.number);
+  for (const ConfigRun& c : r.configs) {
+    INFO(c.name);
+    const std::size_t flare = first_frame_in(r, c, mode::kFlare);
+    REQUIRE(flare + 30 < c.frames);
+    CHECK(c.at(flare - 1, ramp, n) == 0);
+    for (std::size_t k = 0; k < 30; ++k)
+      CHECK(c.at(flare + k, ramp, n) == Approx(std::min(0.1 * static_cast<double>(k + 1), 2.0)).margin(1e-9));
   }
 }
 

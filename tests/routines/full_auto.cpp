@@ -81,7 +81,6 @@ double lowest(const ConfigRun& c, std::string_view name, std::size_t from, std::
 // flight"); 502 ft and 121 ft are flown.
 struct Bounds {
   double cross_ft, height_ft;
-  double last_ft = kZoneEndFt;  // the touchdown no farther past the threshold
 };
 
 void lands(const std::string& example, Bounds bounds) {
@@ -127,8 +126,12 @@ void lands(const std::string& example, Bounds bounds) {
     CHECK(lowest(c, "theta", pitch_4d, approach) > -18);  // the pitch command limit ITHCML 15 deg
     REQUIRE(c.touchdown.occurred);
     CHECK(c.touchdown.x_ft >= kZoneStartFt);
-    CHECK(c.touchdown.x_ft <= bounds.last_ft);
+    CHECK(c.touchdown.x_ft <= kZoneEndFt);
     CHECK(std::abs(c.touchdown.y_ft) < 30);
+    // The first wheel on the runway (the nose wheel, at a negative pitch attitude) lands too.
+    REQUIRE(c.first_contact.occurred);
+    CHECK(c.first_contact.x_ft >= kZoneStartFt);
+    CHECK(c.first_contact.sink_rate_fps < kSinkLimitFps);
     // The fixed forms are stopped by INPUT's cut-off IZ while they float a few tenths of a foot above
     // the runway, still rising (docs/ap4d.md, "The full-auto flight"): no sink at the stop.
     CHECK(c.touchdown.sink_rate_fps > -1);
@@ -202,12 +205,25 @@ TEST_CASE("full auto from the Example 4 TACAN-region state lands in every form",
   lands("full-auto-tacan.toml", {550, 150});
 }
 
-// Issue 8's second scenario. It lands 642 ft past the threshold, 42 ft beyond the touchdown zone: the
-// glide slope brings it to the flare at 77 kt (docs/ap4d.md, "The full-auto flight"), so it is held
-// to the runway's 2000 ft here until the approach's speed is right.
-TEST_CASE("full auto from the Example 5 MLS-region state lands on the runway in every form", "[full-auto]") {
-  constexpr double kRunwayFt = 2000;
-  lands("full-auto-mls.toml", {200, 100, kRunwayFt});  // 149 ft and 56 ft are flown
+// Issue 8's second scenario: a gust brings it to the flare at 76 kt (docs/ap4d.md, "The full-auto
+// flight"); the nose wheel meets the runway first, at 4.7 ft/s.
+TEST_CASE("full auto from the Example 5 MLS-region state lands in every form", "[full-auto]") {
+  lands("full-auto-mls.toml", {200, 100});  // 149 ft and 56 ft are flown
+}
+
+// Without the flare's pitch feed-forward (IFLFF 0, the flare as it was before it) the MLS start's nose
+// wheel meets the runway at 6.4 ft/s, and its mains 42 ft past the touchdown zone.
+TEST_CASE("without the flare's pitch feed-forward the MLS start lands nose wheel first too hard", "[full-auto]") {
+  Scenario s = load_scenario(std::string(SHARP_SOURCE_DIR) + "/examples/guidance/full-auto-mls.toml");
+  s.configs = {Configuration::uniform(Form::fixed)};
+  s.mode = CompareMode::independent;
+  s.cells.push_back({"IFLFF", 0, {}});
+  const RunResult r = run(stoland::program(), s);
+  const ConfigRun& c = r.configs.front();
+  REQUIRE(c.first_contact.occurred);
+  CHECK(c.first_contact.nose_first);
+  CHECK(c.first_contact.sink_rate_fps > kSinkLimitFps);
+  CHECK(c.touchdown.x_ft > kZoneEndFt);
 }
 
 // The derived closed-loop bounds stay tight enough to catch a slip in a float form: with AP4DLT's rate
