@@ -11,6 +11,7 @@
 #include "aircraft/units.hpp"
 #include "harness/navaid_errors_toml.hpp"
 #include "support/error.hpp"
+#include "support/toml_reader.hpp"
 
 namespace sharp::harness {
 
@@ -271,11 +272,6 @@ std::string write_errors(const NavaidErrors& e) {
 
 namespace {
 
-[[noreturn]] void fail(const toml::source_region& at, const std::string& message) {
-  throw SourceError({at.path ? *at.path : std::string(), static_cast<int>(at.begin.line), static_cast<int>(at.begin.column)},
-                    message);
-}
-
 // The keys a table under [environment.NAVAID] may hold: its terms, and its channels' names.
 std::string known_keys(std::string_view table) {
   std::string list;
@@ -294,13 +290,14 @@ std::string known_keys(std::string_view table) {
 
 void read_term(const toml::node& value, const Term& t, NavaidErrors& e) {
   if (t.term.is_switch) {
-    if (!value.is_boolean()) fail(value.source(), fmt::format("{} is a switch: true or false", t.term.path));
+    if (!value.is_boolean()) TomlReader::fail(value.source(), fmt::format("{} is a switch: true or false", t.term.path));
     e.terms[t.term.path] = *value.value<bool>() ? 1.0 : 0.0;
     return;
   }
   const auto v = value.value<double>();
-  if (!v || !std::isfinite(*v)) fail(value.source(), fmt::format("{} must be a finite number", t.term.path));
-  if (*v < t.term.floor) fail(value.source(), fmt::format("{} must be {} or more", t.term.path, t.term.floor));
+  if (!v || !std::isfinite(*v)) TomlReader::fail(value.source(), fmt::format("{} must be a finite number", t.term.path));
+  if (*v < t.term.floor)
+    TomlReader::fail(value.source(), fmt::format("{} must be {} or more", t.term.path, t.term.floor));
   e.terms[t.term.path] = *v;
 }
 
@@ -308,7 +305,7 @@ ErrorPreset read_preset(const toml::node& value, std::string_view navaid) {
   const auto s = value.value<std::string_view>();
   if (s == "none") return ErrorPreset::none;
   if (s == "reconstructed") return ErrorPreset::reconstructed;
-  fail(value.source(), fmt::format("{} errors are \"none\" or \"reconstructed\"",
+  TomlReader::fail(value.source(), fmt::format("{} errors are \"none\" or \"reconstructed\"",
                                    navaid == "mls" ? "MLS" : (navaid == "vor" ? "VOR/DME" : "TACAN")));
 }
 
@@ -323,7 +320,7 @@ std::array<double, 2> read_outage(const toml::node& value) {
   const auto start = a && a->size() == 2 ? number(a->get(0)) : std::nullopt;
   const auto end = a && a->size() == 2 ? number(a->get(1)) : std::nullopt;
   if (!start || !end || !std::isfinite(*start) || !std::isfinite(*end) || *start < 0 || *end <= *start)
-    fail(value.source(), "outage_s is [start, end], seconds of operate with 0 <= start < end");
+    TomlReader::fail(value.source(), "outage_s is [start, end], seconds of operate with 0 <= start < end");
   return {*start, *end};
 }
 
@@ -338,11 +335,12 @@ void read_table(const toml::table& t, const std::string& path, NavaidErrors& e) 
     } else if (const Term* term = find_term(sub)) {
       read_term(value, *term, e);
     } else if (navaid && !known_keys(sub).empty()) {  // a channel
-      if (!value.is_table()) fail(value.source(), fmt::format("'{}' is a table of {}'s error terms", key.str(), sub));
+      if (!value.is_table())
+        TomlReader::fail(value.source(), fmt::format("'{}' is a table of {}'s error terms", key.str(), sub));
       read_table(*value.as_table(), sub, e);
     } else {
       const bool station = navaid && path != "sensors";
-      fail(key.source(), fmt::format("unknown key '{}' in [environment.{}] (known: {}{}{})", key.str(), path,
+      TomlReader::fail(key.source(), fmt::format("unknown key '{}' in [environment.{}] (known: {}{}{})", key.str(), path,
                                      station ? "errors, " : "", known_keys(path), station ? ", outage_s" : ""));
     }
   }
@@ -350,16 +348,16 @@ void read_table(const toml::table& t, const std::string& path, NavaidErrors& e) 
 
 // [environment.ils]: the facility's category (nav-ils; aircraft/environment/ils.hpp).
 void read_ils(const toml::node& n, NavaidErrors& e) {
-  if (!n.is_table()) fail(n.source(), "'ils' must be a table");
+  if (!n.is_table()) TomlReader::fail(n.source(), "'ils' must be a table");
   for (const auto& [key, value] : *n.as_table()) {
     if (key.str() != "category")
-      fail(key.source(), fmt::format("unknown key '{}' in [environment.ils] (known: category)", key.str()));
+      TomlReader::fail(key.source(), fmt::format("unknown key '{}' in [environment.ils] (known: category)", key.str()));
     const auto text = value.value<std::string_view>();
-    if (!text) fail(value.source(), "the ILS category is \"I\", \"II\" or \"III\"");
+    if (!text) TomlReader::fail(value.source(), "the ILS category is \"I\", \"II\" or \"III\"");
     try {
       e.ils = env::parse_ils_category(*text);
     } catch (const Error& err) {
-      fail(value.source(), err.what());
+      TomlReader::fail(value.source(), err.what());
     }
   }
 }
@@ -371,7 +369,7 @@ void read_errors(const toml::table& environment, NavaidErrors& e) {
   for (std::string_view navaid : kNavaids) {
     const toml::node* n = environment.get(navaid);
     if (!n) continue;
-    if (!n->is_table()) fail(n->source(), fmt::format("'{}' must be a table", navaid));
+    if (!n->is_table()) TomlReader::fail(n->source(), fmt::format("'{}' must be a table", navaid));
     read_table(*n->as_table(), std::string(navaid), e);
     EnvironmentConfig c;
     apply_errors(e, c);
@@ -383,7 +381,7 @@ void read_errors(const toml::table& environment, NavaidErrors& e) {
     } catch (const SourceError&) {
       throw;
     } catch (const Error& err) {
-      fail(n->source(), err.what());
+      TomlReader::fail(n->source(), err.what());
     }
   }
 }

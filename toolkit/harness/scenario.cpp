@@ -17,32 +17,15 @@
 #include "harness/navaid_errors_toml.hpp"
 #include "harness/waypoints.hpp"
 #include "support/error.hpp"
+#include "support/toml_reader.hpp"
 
 namespace sharp::harness {
 
 namespace {
 
 // Reads one TOML document, checking every key against what the format knows.
-class Reader {
+class Reader : public TomlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const toml::source_region& at, const std::string& message) const {
-    throw SourceError({file_, static_cast<int>(at.begin.line), static_cast<int>(at.begin.column)}, message);
-  }
-  [[noreturn]] void fail(const toml::node& at, const std::string& message) const { fail(at.source(), message); }
-
-  // Every key of `table` must be one of `known`.
-  void keys(const toml::table& table, std::initializer_list<std::string_view> known, std::string_view where) const {
-    for (const auto& [key, node] : table) {
-      if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
-      std::string list;
-      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      (void)node;
-      fail(key.source(), fmt::format("unknown key '{}' in {} (known: {})", key.str(), where, list));
-    }
-  }
-
   const toml::table* table(const toml::table& t, std::string_view key) const {
     const toml::node* n = t.get(key);
     if (!n) return nullptr;
@@ -96,9 +79,6 @@ class Reader {
     out = *n->value<bool>();
   }
 
-  SourcePos pos(const toml::node& n) const {
-    return {file_, static_cast<int>(n.source().begin.line), static_cast<int>(n.source().begin.column)};
-  }
   std::vector<CellValue> cells(const toml::table& t) const {
     std::vector<CellValue> out;
     for (const auto& [key, node] : t) out.push_back({std::string(key.str()), number(node, key.str()), pos(node)});
@@ -113,9 +93,6 @@ class Reader {
       fail(n, e.what());
     }
   }
-
- private:
-  std::string file_;
 };
 
 void read_trim(const Reader& r, const toml::table& t, aircraft::TrimRequest& trim, bool& in_wind) {
@@ -704,14 +681,12 @@ std::string write_scenario(const Scenario& s) {
 }
 
 Scenario parse_scenario(std::string_view text, const std::filesystem::path& name) {
-  const Reader reader(name.string());
+  const Reader reader;
   try {
     const toml::table doc = toml::parse(text, name.string());
     return read(doc, reader, name);
   } catch (const toml::parse_error& e) {
-    const auto& b = e.source().begin;
-    throw SourceError({name.string(), static_cast<int>(b.line), static_cast<int>(b.column)},
-                      std::string(e.description()));
+    throw SourceError(Reader::pos(e.source()), std::string(e.description()));
   }
 }
 

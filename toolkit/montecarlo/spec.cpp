@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "aircraft/core/aircraft.hpp"
+#include "support/toml_reader.hpp"
 
 namespace sharp::montecarlo {
 
@@ -68,24 +69,8 @@ std::string known_targets() {
          "environment.mls.azimuth.bias_deg), environment.CHANNEL.noise_scale (e.g. environment.tacan.bearing.noise_scale)";
 }
 
-class Reader {
+class Reader : public TomlReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  SourcePos pos(const toml::source_region& at) const {
-    return {file_, static_cast<int>(at.begin.line), static_cast<int>(at.begin.column)};
-  }
-  [[noreturn]] void fail(const toml::node& at, const std::string& message) const {
-    throw SourceError(pos(at.source()), message);
-  }
-  void keys(const toml::table& t, std::initializer_list<std::string_view> known, std::string_view where) const {
-    for (const auto& [key, node] : t) {
-      if (std::find(known.begin(), known.end(), key.str()) != known.end()) continue;
-      std::string list;
-      for (std::string_view k : known) list += (list.empty() ? "" : ", ") + std::string(k);
-      (void)node;
-      throw SourceError(pos(key.source()), fmt::format("unknown key '{}' in {} (known: {})", key.str(), where, list));
-    }
-  }
   std::optional<double> number(const toml::table& t, std::string_view key) const {
     const toml::node* n = t.get(key);
     if (!n) return std::nullopt;
@@ -108,9 +93,6 @@ class Reader {
     if (!n.is_string()) fail(n, fmt::format("{} is a string", what));
     return std::string(*n.value<std::string_view>());
   }
-
- private:
-  std::string file_;
 };
 
 constexpr double kLargest = std::numeric_limits<double>::max();
@@ -334,7 +316,7 @@ double truncated_normal(const Dispersion& d, random::Stream& s) {
 
 Spec parse_spec(std::string_view text, const std::filesystem::path& file, const Scenario& scenario,
                 const ProgramCells& cells) {
-  const Reader r(file.string());
+  const Reader r;
   toml::table doc;
   try {
     doc = toml::parse(text, file.string());
