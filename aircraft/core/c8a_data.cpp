@@ -101,7 +101,8 @@ const C8AData kC8A = {
     .gear = {.nose_x_ft = 25.42,  // [DOC] wheelbase 27 ft 11 in, mains 2.5 ft aft of the CG [EST]
              .main_x_ft = -2.5,
              .main_y_ft = 15.25,   // [DOC] half track
-             .wheel_z_ft = 8.0,    // [EST] tyre bottom below the CG
+             .nose_z_ft = 8.0,     // [EST] tyre bottom below the CG: a level floor on the ground
+             .main_z_ft = 8.0,     //   (docs/aircraft-model.md, "The ground attitude")
              .nose_stiffness = 5850,   // [EST] notes 1.9: static load on 0.5 ft of stroke
              .main_stiffness = 29750,
              .nose_damping = 580,      // [EST] damping ratio 0.4

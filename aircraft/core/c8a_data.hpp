@@ -114,7 +114,8 @@ struct ControlData {
 };
 
 struct GearData {
-  double nose_x_ft, main_x_ft, main_y_ft, wheel_z_ft;  // from the CG, body axes, gear extended
+  double nose_x_ft, main_x_ft, main_y_ft;  // from the CG, body axes, gear extended
+  double nose_z_ft, main_z_ft;             // the tyres' bottoms below the CG: equal, a level ground attitude
   double nose_stiffness, main_stiffness;               // lb/ft
   double nose_damping, main_damping;                   // lb/(ft/s)
   double rolling_friction, brake_friction, side_friction;

@@ -14,7 +14,7 @@ struct Strut {
 
 }  // namespace
 
-double main_gear_contact_height_ft(const GearData& g) { return g.wheel_z_ft; }
+double main_gear_contact_height_ft(const GearData& g) { return g.main_z_ft; }
 
 GearLoads gear_loads(const GearData& g, const StateVector& x, const Eigen::Matrix3d& to_runway,
                      double gear_position, double brake, double cg_shift_ft) {
@@ -22,14 +22,15 @@ GearLoads gear_loads(const GearData& g, const StateVector& x, const Eigen::Matri
   if (gear_position < 1) return loads;  // not down and locked
   // No wheel reaches further from the CG than this: above it no contact is possible.
   const double reach_x = std::max(std::abs(g.nose_x_ft), std::abs(g.main_x_ft)) + std::abs(cg_shift_ft);
+  const double reach_z = std::max(g.nose_z_ft, g.main_z_ft);
   const double height = -x[2];
-  if (height > 0 && height * height > reach_x * reach_x + g.main_y_ft * g.main_y_ft + g.wheel_z_ft * g.wheel_z_ft) {
+  if (height > 0 && height * height > reach_x * reach_x + g.main_y_ft * g.main_y_ft + reach_z * reach_z) {
     return loads;
   }
   const std::array<Strut, 3> struts{{
-      {{g.nose_x_ft + cg_shift_ft, 0, g.wheel_z_ft}, g.nose_stiffness, g.nose_damping, false},
-      {{g.main_x_ft + cg_shift_ft, -g.main_y_ft, g.wheel_z_ft}, g.main_stiffness, g.main_damping, true},
-      {{g.main_x_ft + cg_shift_ft, g.main_y_ft, g.wheel_z_ft}, g.main_stiffness, g.main_damping, true},
+      {{g.nose_x_ft + cg_shift_ft, 0, g.nose_z_ft}, g.nose_stiffness, g.nose_damping, false},
+      {{g.main_x_ft + cg_shift_ft, -g.main_y_ft, g.main_z_ft}, g.main_stiffness, g.main_damping, true},
+      {{g.main_x_ft + cg_shift_ft, g.main_y_ft, g.main_z_ft}, g.main_stiffness, g.main_damping, true},
   }};
   const Eigen::Vector3d position = x.segment<3>(0);
   const Eigen::Vector3d velocity = x.segment<3>(3);

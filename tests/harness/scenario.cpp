@@ -193,6 +193,24 @@ navaid_outage_s = [180.0, 240.5]
             "s.toml:8:24: 'navaid_outage_s' must be a number") != std::string::npos);
 }
 
+// docs/aircraft-model.md, "The ground attitude": the wheels' heights below the CG.
+TEST_CASE("the wheels' heights are read, checked and written back", "[scenario]") {
+  const Scenario s = parse_scenario(std::string(kMinimal) + "[aircraft]\nnose_wheel_z_ft = 6.5\n", "gear.toml");
+  CHECK(s.aircraft.nose_wheel_z_ft == 6.5);
+  CHECK_FALSE(s.aircraft.main_wheel_z_ft);
+  const Scenario back = parse_scenario(write_scenario(s), "back.toml");
+  CHECK(back.aircraft.nose_wheel_z_ft == 6.5);
+  CHECK_FALSE(back.aircraft.main_wheel_z_ft);
+  CHECK(write_scenario(parse_scenario(kMinimal, "none.toml")).find("[aircraft]") == std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[aircraft]\nmain_wheel_z_ft = 0\n")
+            .find("s.toml:8:19: 'main_wheel_z_ft' is the tyre's height below the CG: above 0, at most 30 ft") !=
+        std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[aircraft]\nnose_wheel_z_ft = \"low\"\n").find("s.toml:8:19: 'nose_wheel_z_ft' must be a number") !=
+        std::string::npos);
+  CHECK(fault(std::string(kMinimal) + "[aircraft]\ntail_z_ft = 1\n").find("s.toml:8:1: unknown key 'tail_z_ft' in [aircraft]") !=
+        std::string::npos);
+}
+
 // Tables 4.5/4.6: HRWYIC A(170) and GAMHIC A(234) (docs/decks.md).
 TEST_CASE("the runway's elevation and the air path's horizontal angle are read, checked and written back", "[scenario]") {
   std::string text(kMinimal);

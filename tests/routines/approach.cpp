@@ -116,6 +116,23 @@ TEST_CASE("the flare's pitch feed-forward ramps 2 deg over its first second, in 
   }
 }
 
+// docs/aircraft-model.md, "The ground attitude": the example's flare ends nose-low (theta -2.4 deg at
+// the nose wheel's contact); with the nose wheel 1.46 ft higher, a 3 deg nose-up ground attitude, the
+// mains meet the runway first.
+TEST_CASE("with a nose-up ground attitude the glide-slope example lands on its mains first", "[approach]") {
+  Scenario s = glideslope_flare();
+  s.configs = {Configuration::uniform(Form::fixed)};
+  s.mode = CompareMode::independent;
+  const RunResult level = run(stoland::program(), s);
+  s.aircraft.nose_wheel_z_ft = 8 - (25.42 + 2.5) * std::tan(3 * 3.14159265358979 / 180);
+  const RunResult nose_up = run(stoland::program(), s);
+  REQUIRE(level.configs.front().first_contact.occurred);
+  REQUIRE(nose_up.configs.front().first_contact.occurred);
+  CHECK(level.configs.front().first_contact.nose_first);
+  CHECK_FALSE(nose_up.configs.front().first_contact.nose_first);
+  CHECK(nose_up.configs.front().touchdown.sink_rate_fps < kSinkLimitFps);
+}
+
 TEST_CASE("trimmed in its wind the glide slope starts steady: no balloon, the pitch command inside its limit",
           "[approach]") {
   // Trimmed in still air the wind met the aircraft as a 25 kt step: a 7 ft balloon and ITHCOM at its

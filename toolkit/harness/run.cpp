@@ -290,6 +290,9 @@ RunResult run(const Program& program, const Scenario& scenario, const RunOptions
 
   aircraft::AircraftConfig aircraft_config;
   aircraft_config.runway_elevation_ft = scenario.environment.runway_elevation_ft;
+  aircraft::GearData& gear = aircraft_config.data.gear;
+  gear.nose_z_ft = scenario.aircraft.nose_wheel_z_ft.value_or(gear.nose_z_ft);
+  gear.main_z_ft = scenario.aircraft.main_wheel_z_ft.value_or(gear.main_z_ft);
   const aircraft::AircraftModel model(aircraft_config);
   aircraft::TrimResult trim;
   try {

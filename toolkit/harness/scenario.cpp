@@ -173,6 +173,17 @@ void read_interface(const Reader& r, const toml::table& t, InterfaceConfig& c) {
   c.delay_out_frames = static_cast<int>(out);
 }
 
+void read_aircraft(const Reader& r, const toml::table& t, AircraftChoice& a) {
+  r.keys(t, {"nose_wheel_z_ft", "main_wheel_z_ft"}, "[aircraft]");
+  for (auto [key, out] : {std::pair{"nose_wheel_z_ft", &a.nose_wheel_z_ft}, std::pair{"main_wheel_z_ft", &a.main_wheel_z_ft}}) {
+    const toml::node* n = t.get(key);
+    if (!n) continue;
+    const double z = r.number(*n, key);
+    if (!(z > 0 && z <= 30)) r.fail(*n, fmt::format("'{}' is the tyre's height below the CG: above 0, at most 30 ft", key));
+    *out = z;
+  }
+}
+
 // time_s, or cycle: the operate frame N (1 the first), applied at (N - 1) frames.
 void read_when(const Reader& r, const toml::node& item, const toml::table& t, Event& e) {
   const toml::node* time = t.get("time_s");
@@ -443,7 +454,7 @@ void read_waypoints(const Reader& r, const toml::node& node, std::vector<CellVal
 Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::path& file) {
   r.keys(doc,
          {"name", "description", "duration_s", "ic_frames", "seed", "mode", "flying", "tracing", "trim",
-          "environment", "interface", "stl", "waypoint", "event", "configs", "tolerance", "compare", "output",
+          "environment", "aircraft", "interface", "stl", "waypoint", "event", "configs", "tolerance", "compare", "output",
           "print", "montecarlo"},  // [montecarlo]: read by toolkit/montecarlo from the same file (docs/montecarlo.md)
          "the scenario");
   Scenario s;
@@ -473,6 +484,7 @@ Scenario read(const toml::table& doc, const Reader& r, const std::filesystem::pa
   read_trim(r, *trim, s.trim, s.trim_in_wind);
   s.trim_pos = r.pos(*trim);
   if (const toml::table* e = r.table(doc, "environment")) read_environment(r, *e, s.environment);
+  if (const toml::table* a = r.table(doc, "aircraft")) read_aircraft(r, *a, s.aircraft);
   if (const toml::table* i = r.table(doc, "interface")) read_interface(r, *i, s.interface);
   if (const toml::table* c = r.table(doc, "stl")) s.cells = r.cells(*c);
   if (const toml::node* w = doc.get("waypoint")) read_waypoints(r, *w, s.cells);
@@ -634,6 +646,9 @@ std::string write_scenario(const Scenario& s) {
   if (const auto& w = s.environment.navaid_outage_s)
     out += fmt::format("navaid_outage_s = [{}, {}]\n", number_text((*w)[0]), number_text((*w)[1]));
   out += write_errors(s.environment.errors);
+  if (s.aircraft.nose_wheel_z_ft || s.aircraft.main_wheel_z_ft) out += "\n[aircraft]\n";
+  if (const auto z = s.aircraft.nose_wheel_z_ft) out += fmt::format("nose_wheel_z_ft = {}\n", number_text(*z));
+  if (const auto z = s.aircraft.main_wheel_z_ft) out += fmt::format("main_wheel_z_ft = {}\n", number_text(*z));
   out += fmt::format("\n[interface]\ndelay_in_frames = {}\ndelay_out_frames = {}\nflaps = {}\n", s.interface.delay_in_frames,
                      s.interface.delay_out_frames, toml_string(s.interface.flaps == FlapCommand::held ? "held" : "avionics"));
   if (!s.cells.empty()) {

@@ -65,6 +65,12 @@ struct EnvironmentChoice {
   NavaidErrors errors;  // [environment.mls], [environment.tacan], [environment.sensors]
 };
 
+// [aircraft]: the model data a scenario may change (docs/aircraft-model.md, "The ground attitude"):
+// the tyres' bottoms below the CG in body axes, the model's 8 ft (a level floor) when not given.
+struct AircraftChoice {
+  std::optional<double> nose_wheel_z_ft, main_wheel_z_ft;
+};
+
 // What `sharp run` prints and writes (docs/decks.md): the deck's PRNT n, MESG, DYNC and the trim
 // report at their place in the run, the dynamic print (IDYNPR = 1) and the CSV time history
 // (IDYNTP = 1, ended by ITCLOS = 1) from their times.
@@ -104,6 +110,7 @@ struct Scenario {
   // (a deck's TRIM).
   bool trim_in_wind = true;
   EnvironmentChoice environment;
+  AircraftChoice aircraft;
   InterfaceConfig interface;
   std::vector<CellValue> cells;  // UDAT: set before the I.C. frames
   std::vector<Event> events;     // in time order
