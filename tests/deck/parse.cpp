@@ -162,6 +162,21 @@ TEST_CASE("the navaid noise parameters, the wind's direction and the field's hei
             "d.deck:2:1: A(170) HRWYIC = 20000: the runway is -1400 to 15000 ft above sea level"));
 }
 
+// Appendix A's ZNG A(189), ZRG A(192) and ZLG A(195): the wheels' heights below the CG, the scenario's
+// [aircraft] (docs/aircraft-model.md, "The ground attitude").
+TEST_CASE("the wheels' heights ZNG, ZRG and ZLG map to the scenario's [aircraft]", "[deck]") {
+  const harness::Scenario s =
+      deck::to_scenario(deck::parse_deck("DATA\n1 238 72.15\n1 241 600\n1 189 6.5\n1 192 8.2\n1 195 8.2\n/\n", "d.deck"),
+                        stoland::program())
+          .scenario;
+  CHECK(s.aircraft.nose_wheel_z_ft == 6.5);
+  CHECK(s.aircraft.main_wheel_z_ft == 8.2);
+  CHECK(has(convert_fault("DATA\n1 192 8\n1 195 7\n/\n"),
+            "d.deck:3:1: A(195) ZLG = 7: the main wheels share one height here, and the other main's is 8"));
+  CHECK(has(convert_fault("DATA\n1 189 -8\n/\n"),
+            "d.deck:2:1: A(189) ZNG = -8: the wheel's height below the CG is above 0 and at most 30 ft"));
+}
+
 TEST_CASE("a converted scenario reads back to the same scenario", "[deck]") {
   const harness::Scenario s =
       deck::to_scenario(deck::load_deck(std::string(SHARP_SOURCE_DIR) + "/examples/decks/example2-fpa-hold.deck"),

@@ -10,6 +10,7 @@ namespace sharp::deck {
 enum class Use : unsigned char {
   trim_veq, trim_psi, trim_gamma, trim_gamma_h, runway_elevation, trim_x, trim_y, trim_height, trim_flaps, trim_gear,
   trim_deltrim_min, trim_deltrim_max, trim_pclp_min, trim_pclp_max, trim_theta_min, trim_theta_max,
+  gear_nose_z, gear_main_z,
   wind_speed, wind_to_mag, wind_from_runway, wind_select, turbulence, error_term, dynamic_print, time_history, close_tape, blade_stop,
   solved, accepted, computed, fixed_data, pending,
 };

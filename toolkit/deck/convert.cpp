@@ -263,6 +263,8 @@ class Converter {
                                           harness::kLowestRunwayFt, harness::kHighestRunwayFt));
         out_.scenario.environment.runway_elevation_ft = v;
         return;
+      case Use::gear_nose_z: return wheel_height(c, cell, info, out_.scenario.aircraft.nose_wheel_z_ft);
+      case Use::gear_main_z: return wheel_height(c, cell, info, out_.scenario.aircraft.main_wheel_z_ft);
       case Use::trim_x: t.x_ft = v; return;
       case Use::trim_y: t.y_ft = v; return;
       case Use::trim_height: t.height_ft = v; return;
@@ -306,6 +308,17 @@ class Converter {
       case Use::pending:
         return error(c.pos, fmt::format("{} {} ({}) is not available yet: {}", cell, info.name, info.meaning, info.evidence));
     }
+  }
+
+  // ZNG, ZRG, ZLG: a tyre's height below the CG; the two mains' must agree (one height in the model).
+  void wheel_height(const DataCard& c, const std::string& cell, const CellInfo& info, std::optional<double>& out) {
+    if (!(c.value > 0 && c.value <= 30))
+      return error(c.pos, fmt::format("{} {} = {:g}: the wheel's height below the CG is above 0 and at most 30 ft", cell,
+                                      info.name, c.value));
+    if (out && *out != c.value && info.use == Use::gear_main_z)
+      return error(c.pos, fmt::format("{} {} = {:g}: the main wheels share one height here, and the other main's is {:g}",
+                                      cell, info.name, c.value, *out));
+    out = c.value;
   }
 
   void switch_at(double v, std::optional<double>& from) const {

@@ -80,6 +80,10 @@ class Driver final : public harness::FlightWatch {
     if (const double h = scenario_.environment.runway_elevation_ft; h != 0)
       echo_line(*cell_for(Use::runway_elevation), fortran_e(h));
     if (t.gear_down) echo_line(*cell_for(Use::trim_gear), *t.gear_down ? "1" : "0");
+    if (const auto z = scenario_.aircraft.nose_wheel_z_ft) echo_line(*cell_for(Use::gear_nose_z), fortran_e(*z));
+    if (const auto z = scenario_.aircraft.main_wheel_z_ft)
+      for (const CellInfo& row : cell_table())
+        if (row.use == Use::gear_main_z) echo_line(row, fortran_e(*z));
     std::vector<std::pair<int, const harness::CellValue*>> cells;  // in cell order, as a scenario file has no other
     for (const harness::CellValue& c : scenario_.cells)
       cells.emplace_back(harness::find_cell(*program_.block, c.cell).value_or(0), &c);
