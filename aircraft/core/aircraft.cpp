@@ -52,8 +52,7 @@ AircraftModel::AircraftModel(AircraftConfig config)
           "CG shift must be within +-0.25 MAC");
   require(!config_.stop_height_ft || std::isfinite(*config_.stop_height_ft), "stop height must be finite");
   const GearData& gear = config_.data.gear;
-  require(std::isfinite(gear.nose_z_ft) && gear.nose_z_ft > 0 && gear.nose_z_ft <= 30 && std::isfinite(gear.main_z_ft) &&
-              gear.main_z_ft > 0 && gear.main_z_ft <= 30,
+  require(valid_wheel_height(gear.nose_z_ft) && valid_wheel_height(gear.main_z_ft),
           "the wheels' heights below the CG must be above 0 and at most 30 ft");
 }
 

@@ -122,6 +122,10 @@ struct GearData {
   double friction_speed_fps;  // below this the friction forces fade (no chatter at rest)
 };
 
+// A tyre's height below the CG that a scenario or a deck may give (nose_z_ft, main_z_ft).
+inline constexpr double kWheelHeightMaxFt = 30;
+constexpr bool valid_wheel_height(double z_ft) { return z_ft > 0 && z_ft <= kWheelHeightMaxFt; }
+
 // The trim solver's bounds (the report's BQUIET calling sequence, Appendix B-2 BT(40)-BT(45)).
 struct TrimLimits {
   double deltrim_min_rad = -1.5, deltrim_max_rad = 1.5;

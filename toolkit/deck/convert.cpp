@@ -312,9 +312,9 @@ class Converter {
 
   // ZNG, ZRG, ZLG: a tyre's height below the CG; the two mains' must agree (one height in the model).
   void wheel_height(const DataCard& c, const std::string& cell, const CellInfo& info, std::optional<double>& out) {
-    if (!(c.value > 0 && c.value <= 30))
-      return error(c.pos, fmt::format("{} {} = {:g}: the wheel's height below the CG is above 0 and at most 30 ft", cell,
-                                      info.name, c.value));
+    if (!aircraft::valid_wheel_height(c.value))
+      return error(c.pos, fmt::format("{} {} = {:g}: the wheel's height below the CG is above 0 and at most {:g} ft", cell,
+                                      info.name, c.value, aircraft::kWheelHeightMaxFt));
     if (out && *out != c.value && info.use == Use::gear_main_z)
       return error(c.pos, fmt::format("{} {} = {:g}: the main wheels share one height here, and the other main's is {:g}",
                                       cell, info.name, c.value, *out));

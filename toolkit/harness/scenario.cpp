@@ -179,7 +179,9 @@ void read_aircraft(const Reader& r, const toml::table& t, AircraftChoice& a) {
     const toml::node* n = t.get(key);
     if (!n) continue;
     const double z = r.number(*n, key);
-    if (!(z > 0 && z <= 30)) r.fail(*n, fmt::format("'{}' is the tyre's height below the CG: above 0, at most 30 ft", key));
+    if (!aircraft::valid_wheel_height(z))
+      r.fail(*n, fmt::format("'{}' is the tyre's height below the CG: above 0, at most {:g} ft", key,
+                             aircraft::kWheelHeightMaxFt));
     *out = z;
   }
 }
